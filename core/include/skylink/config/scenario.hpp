@@ -1,0 +1,114 @@
+// The scenario: every model parameter, as plain structs with the paper's defaults
+// (paper Table I and the design brief). Parsing lives in config/load_scenario.hpp and the
+// semantic checks in config/validate_scenario.hpp; nothing here checks anything.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace skylink {
+
+struct NetworkConfig {
+  std::string layout = "hex";  // "hex" (generated) or "csv" (read from cells_csv)
+  std::string cells_csv;       // cell plan, used when layout == "csv"
+  double isd_m = 1000.0;       // inter-site distance (paper Table I)
+  std::array<double, 2> area_m{6000.0, 6000.0};  // width (x) and height (y), centred on 0
+  double bs_height_m = 25.0;                     // paper Table I
+  double tx_power_dBm = 46.0;                    // per cell, over all PRBs (paper Table I)
+  int prb_total = 50;                            // n_t: 10 MHz LTE
+  double carrier_GHz = 2.0;                      // f_c (paper Table I)
+  std::vector<double> sector_azimuths_deg{30.0, 150.0, 270.0};  // CCW from +x (east)
+};
+
+// TR 36.873 Table 7.1-1 element pattern and the vertical ULA of the paper.
+struct AntennaConfig {
+  int elements = 8;                    // N vertical elements
+  double spacing_wavelengths = 0.5;    // element spacing / lambda
+  double electrical_tilt_deg = 102.0;  // theta_t, zenith convention: 90 = horizon
+  double element_gain_dBi = 8.0;       // G_E,max
+  bool array_gain = false;             // add 10 log10 N to the normalised array factor
+  double vertical_beamwidth_deg = 65.0;      // theta_3dB
+  double horizontal_beamwidth_deg = 65.0;    // phi_3dB
+  double vertical_sidelobe_dB = 30.0;        // SLA_v
+  double front_back_ratio_dB = 30.0;         // A_m
+};
+
+struct ChannelConfig {
+  double nakagami_m_los = 3.0;
+  double nakagami_m_nlos = 1.0;
+  double noise_dBm_per_Hz = -174.0;  // paper Table I: -204 dBW/Hz, no noise figure
+};
+
+struct LinkConfig {
+  int prb_uav = 1;                      // n_u
+  double prb_bandwidth_Hz = 180'000.0;  // W per PRB
+  double target_rate_bps = 100'000.0;   // r_t (paper Table I)
+  double handover_hysteresis_dB = 0.0;  // A3-style offset; 0 = always the strongest cell
+  double rate_step = 0.75;              // trapezoid step in u = ln z for the ergodic rate
+};
+
+// Zeng, Xu, Zhang, "Energy minimization for wireless communication with rotary-wing UAV",
+// IEEE TWC 18(4), 2019, Table I.
+struct PowerConfig {
+  double blade_profile_power_W = 79.856;    // P_0 = delta/8 rho s A Omega^3 R^3
+  double induced_power_W = 88.628;          // P_i = (1 + k) W^1.5 / sqrt(2 rho A)
+  double tip_speed_mps = 120.0;             // U_tip
+  double induced_velocity_mps = 4.03;       // v_0, mean rotor induced velocity in hover
+  double fuselage_drag_ratio = 0.6;         // d_0
+  double air_density_kg_per_m3 = 1.225;     // rho
+  double rotor_solidity = 0.05;             // s
+  double rotor_disc_area_m2 = 0.503;        // A
+};
+
+struct UavConfig {
+  double altitude_m = 150.0;  // paper Table I
+  double v_min_mps = 1.0;
+  double v_max_mps = 30.0;
+  double v_step_mps = 1.0;
+  double a_max_mps2 = 5.0;
+  PowerConfig power;
+};
+
+// The paper leaves the mission open; docs/model.md explains these defaults.
+struct MissionConfig {
+  double path_length_m = 10'000.0;
+  int segments = 200;                // m
+  double leg_length_m = 1'000.0;     // straight leg of the random-direction pattern
+  std::string boundary = "reflect";  // "reflect" or "redraw" at the area edge
+  double sample_spacing_m = 1.0;     // link samples along the path
+  std::uint64_t seed = 1;
+};
+
+// Reward of the paper's Eq. (reward) and the UCB exploration constant of Eq. (UCB).
+struct LearningConfig {
+  double beta_v = 1.0;
+  double beta_d = 1.0;
+  double beta_h = 1.0;
+  double beta_p = 1.0;
+  double c = 1.0;
+  int window_segments = 50;    // sliding-window UCB
+  double discount = 0.95;      // discounted UCB
+  std::array<double, 4> objective_weights{0.25, 0.25, 0.25, 0.25};  // a_1..a_4 of f
+};
+
+// Precomputed link state on a grid per altitude, used for missions (see docs/model.md).
+struct RadioMapConfig {
+  bool enabled = true;
+  double step_m = 10.0;
+  std::string cache_dir;  // "" = no disk cache
+};
+
+struct Scenario {
+  NetworkConfig network;
+  AntennaConfig antenna;
+  ChannelConfig channel;
+  LinkConfig link;
+  UavConfig uav;
+  MissionConfig mission;
+  LearningConfig learning;
+  RadioMapConfig radio_map;
+};
+
+}  // namespace skylink

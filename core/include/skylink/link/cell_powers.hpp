@@ -1,0 +1,23 @@
+// Mean received powers from every cell at one UAV position, averaged over fading
+// (E[Omega] = 1), split by LoS state so that the ergodic rate can mix the two.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace skylink {
+
+struct Position3 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;  // UAV height above ground, h_u
+};
+
+struct CellPowers {
+  Eigen::ArrayXd los_probability;  // Pr^LoS of each link (TR 36.777 Table B-1)
+  Eigen::ArrayXd mean_los_mW;      // received power if the link is LoS
+  Eigen::ArrayXd mean_nlos_mW;     // received power if the link is NLoS
+  Eigen::ArrayXd mean_mW;          // p mean_los + (1 - p) mean_nlos: used for association
+  bool all_los = true;             // every link is LoS (h_u >= 100 m, or all within r_1)
+};
+
+}  // namespace skylink

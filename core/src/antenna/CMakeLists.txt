@@ -1,0 +1,1 @@
+target_sources(skylink_core PRIVATE element_pattern.cpp array_factor.cpp)

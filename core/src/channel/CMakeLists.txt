@@ -1,0 +1,1 @@
+target_sources(skylink_core PRIVATE uma_av.cpp nakagami.cpp)

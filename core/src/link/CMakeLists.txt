@@ -1,0 +1,1 @@
+target_sources(skylink_core PRIVATE link_model.cpp ergodic_rate.cpp)
