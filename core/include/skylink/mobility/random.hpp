@@ -1,0 +1,36 @@
+// Reproducible random numbers. std::mt19937_64 produces the same bits everywhere (the
+// standard fixes its output), but std::uniform_real_distribution and friends do not, so the
+// conversion to doubles and indices is done here, identically on every compiler and library.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <random>
+
+namespace skylink {
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+
+  std::uint64_t next_u64() { return engine_(); }
+  // Uniform on [0, 1) with 53 random bits: (bits >> 11) * 2^-53.
+  double uniform01() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+  // Uniform on [a, b) (b itself may come out when rounding a + (b - a) u).
+  double uniform(double a, double b) { return a + (b - a) * uniform01(); }
+  // Uniform on {0, ..., n - 1}, unbiased (rejection of the top partial block); n must be > 0.
+  std::size_t uniform_index(std::size_t n);
+
+  // An independent seed for stream `stream` of a run seeded with `seed`: splitmix64
+  // (Steele, Lea, Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014)
+  // applied to the seed and then to its mix with the stream number.
+  static std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+// The splitmix64 finaliser: a bijection of 64-bit words with good avalanche.
+std::uint64_t splitmix64(std::uint64_t x);
+
+}  // namespace skylink

@@ -1,0 +1,1 @@
+target_sources(skylink_core PRIVATE rotary_wing_power.cpp)

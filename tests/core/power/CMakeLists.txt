@@ -1,0 +1,1 @@
+skylink_add_test(power_test rotary_wing_power_test.cpp)
