@@ -1,0 +1,9 @@
+skylink_add_test(bandit_test
+  discounted_ucb_policy_test.cpp
+  fixed_policy_test.cpp
+  policy_contract_test.cpp
+  random_policy_test.cpp
+  sliding_window_ucb_policy_test.cpp
+  switching_bandit_test.cpp
+  thompson_policy_test.cpp
+  ucb_policy_test.cpp)
