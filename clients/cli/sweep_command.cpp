@@ -1,0 +1,129 @@
+// skylink sweep: one learning parameter over a list of values, N runs per value, every
+// policy on the same trajectories (paper Fig. 3-6).
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "skylink/client/output_files.hpp"
+#include "skylink/client/progress_bar.hpp"
+#include "skylink/client/scenario_arg.hpp"
+#include "skylink/common/csv.hpp"
+#include "sweep_plot.hpp"
+
+namespace skylink::cli {
+namespace {
+
+struct SweepOptions {
+  std::string config;
+  std::string param;
+  std::vector<double> values;
+  std::size_t runs = 100;
+  std::vector<double> weights;  // empty: learning.objective_weights
+  std::string policies = "ucb";
+  unsigned threads = 0;
+  std::string out;
+  bool plot = true;
+};
+
+void write_sweep_csv(const SweepResult& result, const std::string& path) {
+  std::ofstream out(path);
+  out << "param,value,policy,runs";
+  for (const char* pi : {"speed_mps", "travel_time_s", "mean_power_W", "disconnected_s",
+                         "ho_rate_per_s", "ho_rate_per_km", "energy_J"}) {
+    out << ',' << pi << "_mean," << pi << "_ci95";
+  }
+  out << ",f,f_lo,f_hi\n";
+  for (const SweepRow& r : result.rows) {
+    out << result.spec.param << ',' << format_number(r.value) << ',' << r.policy << ','
+        << result.spec.runs;
+    for (const Stat* s : {&r.speed_mps, &r.travel_time_s, &r.mean_power_W, &r.disconnected_s,
+                          &r.ho_rate_per_s, &r.ho_rate_per_km, &r.energy_J}) {
+      out << ',' << format_number(s->mean) << ',' << format_number(s->ci95);
+    }
+    out << ',' << format_number(r.f) << ',' << format_number(r.f_lo) << ','
+        << format_number(r.f_hi) << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "sweep", "Sweep one learning parameter; every policy against the random benchmark");
+  auto o = std::make_shared<SweepOptions>();
+  cmd->add_option("--config", o->config, "Scenario YAML (default: the paper's scenario)");
+  cmd->add_option("--param", o->param, "beta_v | beta_h | beta_d | beta_p | c")->required();
+  cmd->add_option("--values", o->values, "Comma-separated values")->required()->delimiter(',');
+  cmd->add_option("--runs", o->runs, "Missions per value (seeds mission.seed, +1, ...)")
+      ->capture_default_str();
+  cmd->add_option("--weights", o->weights, "a1,a2,a3,a4 of f (default: learning.objective_weights)")
+      ->delimiter(',');
+  cmd->add_option("--policies", o->policies, "Learners, comma-separated (random is always flown)")
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads (default: every core)");
+  cmd->add_option("--out", o->out, "Output folder")->required();
+  cmd->add_flag("!--no-plot", o->plot, "Skip sweep.png");
+  cmd->callback([o, &exit_code] {
+    exit_code = run_command("sweep", [&] {
+      const Scenario scenario = client::load_scenario_arg(o->config);
+      SweepSpec spec;
+      spec.param = o->param;
+      spec.values = o->values;
+      spec.runs = o->runs;
+      spec.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
+      spec.base_seed = scenario.mission.seed;
+      spec.weights = scenario.learning.objective_weights;
+      FieldErrors errors;
+      if (!o->weights.empty()) {
+        if (o->weights.size() != 4) {
+          errors.push_back({"--weights", std::to_string(o->weights.size()) + " values", "4 values a1,a2,a3,a4"});
+        } else {
+          for (std::size_t i = 0; i < 4; ++i) spec.weights[i] = o->weights[i];
+        }
+      }
+      try {
+        spec.policies = parse_policy_list(o->policies);
+        // Build each learner once up front so that a bad fixed:V fails here, not mid-sweep.
+        const MissionPlan probe = make_mission_plan(scenario, spec.base_seed);
+        for (const auto& p : spec.policies) make_policy(p, probe.speeds_mps, scenario.learning, 1);
+      } catch (const InputError& e) {
+        errors.insert(errors.end(), e.errors().begin(), e.errors().end());
+      }
+      const FieldErrors sweep_errors = validate_sweep(spec);
+      errors.insert(errors.end(), sweep_errors.begin(), sweep_errors.end());
+      if (!errors.empty()) throw InputError(std::move(errors));
+
+      const MissionWorld world(scenario);
+      client::ensure_directory(o->out);
+      client::write_effective_scenario(o->out, scenario);
+      spdlog::info("sweep: {} over {} values x {} runs, policies random+{}, {} threads", spec.param,
+                   spec.values.size(), spec.runs, o->policies, spec.threads);
+      const auto t0 = std::chrono::steady_clock::now();
+      client::ProgressBar bar("sweep", spec.runs);
+      const SweepResult result =
+          run_sweep(world, spec, [&](std::size_t done, std::size_t) { bar.update(done); });
+      bar.finish();
+      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      write_sweep_csv(result, o->out + "/sweep.csv");
+      for (const SweepRow& r : result.rows) {
+        if (r.policy == "random") continue;
+        spdlog::info("sweep: {}={} {}: speed={:.2f} m/s T_tr={:.0f} s P={:.1f} W T_D={:.1f} s "
+                     "R_H={:.4f}/s f={:.4f} [{:.4f}, {:.4f}]",
+                     spec.param, r.value, r.policy, r.speed_mps.mean, r.travel_time_s.mean,
+                     r.mean_power_W.mean, r.disconnected_s.mean, r.ho_rate_per_s.mean, r.f, r.f_lo,
+                     r.f_hi);
+      }
+      spdlog::info("sweep: {} missions in {:.1f} s; wrote {}/sweep.csv",
+                   spec.runs * (1 + spec.values.size() * spec.policies.size()), elapsed_s, o->out);
+      if (o->plot && !plot_sweep(result, o->out)) {
+        throw std::runtime_error("sweep.png failed (see above); sweep.csv is written");
+      }
+    });
+  });
+}
+
+}  // namespace skylink::cli

@@ -1,0 +1,11 @@
+# Helpers shared by the command-line programs: plots, progress bars, output files.
+add_library(skylink_client_common STATIC
+  src/gnuplot.cpp
+  src/progress_bar.cpp
+  src/mission_outputs.cpp
+  src/output_files.cpp
+  src/scenario_arg.cpp)
+target_include_directories(skylink_client_common PUBLIC include)
+target_link_libraries(skylink_client_common
+  PUBLIC skylink_core nlohmann_json::nlohmann_json spdlog::spdlog
+  PRIVATE skylink_warnings)

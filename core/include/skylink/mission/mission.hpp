@@ -1,0 +1,67 @@
+// A mission in flight, one segment at a time: the policy's speed for the segment goes in,
+// the segment's measurements come out. The DDS service and the offline CLI both fly
+// missions through this class, so lock-step KPIs over DDS equal the offline ones bit for bit.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "skylink/mission/link_sampler.hpp"
+#include "skylink/mission/mission_plan.hpp"
+#include "skylink/mission/segment_result.hpp"
+#include "skylink/power/rotary_wing_power.hpp"
+
+namespace skylink {
+
+struct MissionSummary {
+  std::size_t segments = 0;
+  double distance_m = 0.0;
+  double travel_time_s = 0.0;      // T_tr
+  double energy_J = 0.0;
+  double mean_power_W = 0.0;       // energy / T_tr
+  double disconnected_s = 0.0;     // T_D
+  std::uint32_t handovers = 0;
+  double ho_rate_per_s = 0.0;      // R_H
+  double ho_rate_per_km = 0.0;
+  double mean_speed_mps = 0.0;     // distance / T_tr
+};
+
+using SampleSink = std::function<void(const SampleRecord&)>;
+
+class Mission {
+ public:
+  // cell_ids maps the sampler's serving index to the operator's cell_id.
+  Mission(MissionPlan plan, RotaryWingPower power,
+          std::shared_ptr<const std::vector<std::int32_t>> cell_ids);
+
+  const MissionPlan& plan() const { return plan_; }
+  std::size_t next_segment() const { return next_segment_; }
+  bool done() const { return next_segment_ >= plan_.segments; }
+  double speed_mps() const { return speed_mps_; }
+
+  // Arms of V reachable from the current speed within the next segment (paper's V~).
+  std::vector<std::size_t> feasible_arms() const;
+
+  // Flies the next segment at speeds_mps[arm]. Throws std::invalid_argument when the mission
+  // is done or the arm is out of range or not reachable under a_max; nothing changes then.
+  SegmentResult fly_segment(std::size_t arm, LinkSampler& sampler, const SampleSink& sink = {});
+
+  MissionSummary summary() const;
+
+ private:
+  MissionPlan plan_;
+  RotaryWingPower power_;
+  std::shared_ptr<const std::vector<std::int32_t>> cell_ids_;
+  std::size_t next_segment_ = 0;
+  double speed_mps_ = 0.0;
+  std::size_t next_sample_ = 0;  // index of the next path sample to evaluate
+  LinkState state_;              // state of the last evaluated sample
+  double time_s_ = 0.0;
+  double distance_m_ = 0.0;
+  double energy_J_ = 0.0;
+  double disconnected_s_ = 0.0;
+  std::uint32_t handovers_ = 0;
+};
+
+}  // namespace skylink
