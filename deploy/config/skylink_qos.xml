@@ -1,0 +1,274 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Skylink DDS QoS profiles (Fast DDS 2.9 XML profiles format).
+
+  One profile per (topic, side), applied by name by services/common:
+    skylink_participant
+    skylink_registration_writer          (agent)    skylink_registration_reader          (service)
+    skylink_registration_status_writer   (service)  skylink_registration_status_reader   (agent)
+    skylink_link_kpi_writer              (service)  skylink_link_kpi_reader              (agent)
+    skylink_speed_command_writer         (agent)    skylink_speed_command_reader         (service)
+  docs/dds.md explains each choice; the comments below give the short reason.
+
+  Fleet size. Every keyed endpoint, writer AND reader, is sized for 10,000 UAVs
+  (max_instances = 10000, max_samples = max_instances * depth). The Fast DDS default is
+  max_instances = 10: an endpoint left at the default silently stops taking new UAVs after
+  the tenth (the writer refuses the write, the reader rejects the sample). A larger fleet
+  raises these numbers here, or with the fleet-size override in C++ (services/common).
+
+  What this file cannot hold in Fast DDS 2.9, and services/common sets in C++ instead:
+    - flow controllers (the 2.9 XML parser rejects them);
+    - writer_resource_limits.reader_filters_allocation (writer-side content filtering slots).
+
+  Liveliness is left at the default (AUTOMATIC, infinite lease) on purpose: writer-side
+  content filtering in 2.9 only works while the writer's liveliness lease is infinite.
+  A dead agent is detected by the service's own per-UAV deadline, not by DDS.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+
+    <!-- One participant per process (about 120 fit on one host per domain). Default
+         transports (UDPv4 and shared memory) and simple discovery: no setup on one host. -->
+    <participant profile_name="skylink_participant">
+      <rtps>
+        <name>skylink</name>
+      </rtps>
+    </participant>
+
+    <!-- ================================================================================
+         skylink/registration: agent -> service, one sample per UAV and mission.
+         RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1: the writer keeps the latest registration
+         of each UAV, so a service that restarts (or starts after the agents) receives every
+         live registration again. Older registrations of the same UAV are of no use.
+         DYNAMIC_REUSABLE memory: the type is bounded by 1024 waypoints (about 16 KiB), but
+         almost every sample is a few hundred bytes; preallocating the bound for 10,000
+         UAVs would waste about 160 MiB per endpoint. Low rate: synchronous publishing.
+         ================================================================================ -->
+    <data_writer profile_name="skylink_registration_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+        <publishMode>
+          <kind>SYNCHRONOUS</kind>
+        </publishMode>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="skylink_registration_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <!-- TRANSIENT_LOCAL on the reader asks the writers for what they wrote before the
+             reader existed: the restarted-service case. -->
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- ================================================================================
+         skylink/registration_status: service -> agent, one sample per registration.
+         RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1: an agent whose reader matches after the
+         service answered still gets the latest answer for its UAV. Low rate: synchronous.
+         ================================================================================ -->
+    <data_writer profile_name="skylink_registration_status_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+        <publishMode>
+          <kind>SYNCHRONOUS</kind>
+        </publishMode>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="skylink_registration_status_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>100</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- ================================================================================
+         skylink/link_kpi: service -> agent, one sample per UAV and segment: the hot path.
+         RELIABLE: a lost KPI would stall the UAV's lock-step loop (no command follows).
+         VOLATILE: a KPI is only useful to the agent that is flying the UAV now; a late
+         joiner must not replay old segments into its learner.
+         KEEP_LAST 4: in lock-step at most one KPI per UAV is in flight; 4 leaves room for the
+         real-time clock, where a slow agent may fall a few segments behind, while keeping
+         the history bounded per UAV.
+         ASYNCHRONOUS publish mode: the measurement in the design brief gave about 3,300
+         round trips/s with RELIABLE synchronous writes against about 16,000 asynchronous;
+         the service's workers hand the sample over and do not wait for the network.
+         ================================================================================ -->
+    <data_writer profile_name="skylink_link_kpi_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>4</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>40000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <publishMode>
+          <kind>ASYNCHRONOUS</kind>
+        </publishMode>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="skylink_link_kpi_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>4</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>40000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- ================================================================================
+         skylink/speed_command: agent -> service, one sample per UAV and segment: hot path.
+         RELIABLE + VOLATILE + KEEP_LAST, ASYNCHRONOUS writer: as for link_kpi.
+         The reader keeps 8 per UAV rather than 4: commands for one UAV may come from a
+         hostile writer too (the service rejects them by writer GUID), and a deeper queue
+         makes it harder for such a flood to push the genuine command out before the
+         service takes it. No DEADLINE here: the service times out silent UAVs itself,
+         per UAV, with its own configurable deadline.
+         ================================================================================ -->
+    <data_writer profile_name="skylink_speed_command_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>4</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>40000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <publishMode>
+          <kind>ASYNCHRONOUS</kind>
+        </publishMode>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="skylink_speed_command_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>8</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>80000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+  </profiles>
+</dds>

@@ -1,0 +1,22 @@
+# The DDS edge shared by the service, the agents and the stress tool: topic names, the
+# participant wrapper, QoS profiles and overrides, writer identity, and the translation
+# between DDS and core types.
+set(skylink_qos_xml ${PROJECT_SOURCE_DIR}/deploy/config/skylink_qos.xml)
+# The profiles XML is compiled in as the default QoS; re-configure when it changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${skylink_qos_xml})
+file(READ ${skylink_qos_xml} SKYLINK_QOS_XML)
+configure_file(src/embedded_qos_xml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_qos_xml.cpp @ONLY)
+
+add_library(skylink_dds_common STATIC
+  src/dds_logger.cpp
+  src/domain_id.cpp
+  src/participant.cpp
+  src/qos_profiles.cpp
+  src/registration_translation.cpp
+  src/return_code.cpp
+  src/writer_identity.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_qos_xml.cpp)
+target_include_directories(skylink_dds_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(skylink_dds_common
+  PUBLIC skylink_idl skylink_core fastrtps fastcdr spdlog::spdlog
+  PRIVATE skylink_warnings)

@@ -1,0 +1,179 @@
+// The QoS profiles XML loads, holds the QoS chosen per topic (docs/dds.md), and the C++
+// overrides change what they say and nothing else.
+#include "skylink/dds/qos_profiles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "support/sample_factory.hpp"
+#include "support/test_participant.hpp"
+#include "support/test_reader.hpp"
+#include "support/test_writer.hpp"
+
+namespace skylink::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+using testing::make_test_participant;
+using testing::qos_file_path;
+
+constexpr std::int32_t kFleet = 10'000;  // the fleet size the XML is sized for
+
+struct ExpectedQos {
+  TopicId topic;
+  fdds::DurabilityQosPolicyKind durability;
+  std::int32_t writer_depth;
+  std::int32_t reader_depth;
+  fdds::PublishModeQosPolicyKind publish_mode;
+  eprosima::fastrtps::rtps::MemoryManagementPolicy_t memory;
+};
+
+// The table of docs/dds.md "QoS per topic".
+const ExpectedQos kExpected[] = {
+    {TopicId::registration, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1,
+     fdds::SYNCHRONOUS_PUBLISH_MODE, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE},
+    {TopicId::registration_status, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1,
+     fdds::SYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
+    {TopicId::link_kpi, fdds::VOLATILE_DURABILITY_QOS, 4, 4, fdds::ASYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
+    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::ASYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
+};
+
+TEST(QosProfiles, XmlFileLoadsWithRetcodeOk) {
+  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(qos_file_path()),
+            ReturnCode_t::RETCODE_OK);
+  fdds::DomainParticipantQos qos;
+  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                kParticipantProfile, qos),
+            ReturnCode_t::RETCODE_OK);
+}
+
+TEST(QosProfiles, ProfileNamesFollowTopicAndSide) {
+  EXPECT_EQ(writer_profile(TopicId::registration), "skylink_registration_writer");
+  EXPECT_EQ(reader_profile(TopicId::registration_status), "skylink_registration_status_reader");
+  EXPECT_EQ(writer_profile(TopicId::link_kpi), "skylink_link_kpi_writer");
+  EXPECT_EQ(reader_profile(TopicId::speed_command), "skylink_speed_command_reader");
+}
+
+TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
+  auto participant = make_test_participant("qos");
+  for (const ExpectedQos& expected : kExpected) {
+    SCOPED_TRACE(topic_name(expected.topic));
+    const fdds::DataWriterQos w = writer_qos(participant->publisher(), expected.topic, {});
+    EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+    EXPECT_EQ(w.durability().kind, expected.durability);
+    EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(w.history().depth, expected.writer_depth);
+    EXPECT_EQ(w.resource_limits().max_instances, kFleet);
+    EXPECT_EQ(w.resource_limits().max_samples_per_instance, expected.writer_depth);
+    EXPECT_EQ(w.resource_limits().max_samples, kFleet * expected.writer_depth);
+    EXPECT_EQ(w.publish_mode().kind, expected.publish_mode);
+    EXPECT_EQ(w.endpoint().history_memory_policy, expected.memory);
+
+    const fdds::DataReaderQos r = reader_qos(participant->subscriber(), expected.topic, {});
+    EXPECT_EQ(r.reliability().kind,
+              fdds::RELIABLE_RELIABILITY_QOS);  // Fast DDS default: BEST_EFFORT
+    EXPECT_EQ(r.durability().kind, expected.durability);
+    EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(r.history().depth, expected.reader_depth);
+    EXPECT_EQ(r.resource_limits().max_instances, kFleet);
+    EXPECT_EQ(r.resource_limits().max_samples_per_instance, expected.reader_depth);
+    EXPECT_EQ(r.resource_limits().max_samples, kFleet * expected.reader_depth);
+    EXPECT_EQ(r.endpoint().history_memory_policy, expected.memory);
+  }
+}
+
+TEST(QosProfiles, FastDdsAcceptsEveryProfile) {
+  // Creating the entities runs Fast DDS's own consistency checks on each QoS.
+  auto participant = make_test_participant("qos");
+  for (const TopicId id : kAllTopics) {
+    SCOPED_TRACE(topic_name(id));
+    EXPECT_NO_THROW(participant->create_writer(id));
+    EXPECT_NO_THROW(participant->create_reader(id));
+  }
+}
+
+TEST(QosProfiles, EmbeddedCopyIsTheFile) {
+  std::ifstream file(qos_file_path());
+  ASSERT_TRUE(file.good());
+  std::ostringstream content;
+  content << file.rdbuf();
+  EXPECT_EQ(embedded_qos_xml(), content.str());
+}
+
+TEST(QosProfiles, MissingFileIsAnErrorNamingIt) {
+  try {
+    load_qos_profiles("no_such_dir/skylink_qos.xml");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_dir/skylink_qos.xml"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(QosOverridesTest, FleetSizeSetsInstancesAndSamplesOnBothSides) {
+  QosOverrides overrides;
+  overrides.fleet_size = 25'000;
+  auto participant = make_test_participant("qos", overrides);
+  const auto& w = participant->create_writer(TopicId::link_kpi).get_qos();
+  EXPECT_EQ(w.resource_limits().max_instances, 25'000);
+  EXPECT_EQ(w.resource_limits().max_samples, 25'000 * 4);  // depth 4 per UAV
+  EXPECT_EQ(w.resource_limits().max_samples_per_instance, 4);
+  const auto& r = participant->create_reader(TopicId::speed_command).get_qos();
+  EXPECT_EQ(r.resource_limits().max_instances, 25'000);
+  EXPECT_EQ(r.resource_limits().max_samples, 25'000 * 8);  // depth 8 per UAV
+  EXPECT_EQ(r.history().depth, 8);                         // the rest of the profile is untouched
+}
+
+TEST(QosOverridesTest, NonPositiveFleetSizeIsRefused) {
+  QosOverrides overrides;
+  overrides.fleet_size = 0;
+  auto participant = make_test_participant("qos", overrides);
+  EXPECT_THROW(participant->create_writer(TopicId::link_kpi), std::runtime_error);
+}
+
+TEST(QosOverridesTest, FlowControllerGoesOnTheAsynchronousWritersOnly) {
+  QosOverrides overrides;
+  overrides.flow_limit = FlowLimit{64'000, 10};
+  auto service = make_test_participant("service", overrides);
+  const auto& controllers = service->domain_participant().get_qos().flow_controllers();
+  ASSERT_EQ(controllers.size(), 1U);
+  EXPECT_STREQ(controllers[0]->name, kFlowControllerName);
+  EXPECT_EQ(controllers[0]->max_bytes_per_period, 64'000);
+  EXPECT_EQ(controllers[0]->period_ms, 10U);
+
+  const auto& status_writer = service->create_writer(TopicId::registration_status);
+  EXPECT_STRNE(status_writer.get_qos().publish_mode().flow_controller_name, kFlowControllerName);
+
+  // Data still flows through the controlled writer.
+  auto agent = make_test_participant("agent");
+  testing::TestReader<msg::LinkKpi> reader(*agent);
+  reader.init();
+  testing::TestWriter<msg::LinkKpi> writer(*service);
+  writer.init();
+  EXPECT_STREQ(writer.writer().get_qos().publish_mode().flow_controller_name, kFlowControllerName);
+  ASSERT_TRUE(writer.wait_discovery(1));
+  ASSERT_EQ(writer.send(testing::make_kpi(1, 0)), ReturnCode_t::RETCODE_OK);
+  EXPECT_EQ(reader.block_for(1).size(), 1U);
+}
+
+TEST(QosOverridesTest, FilteredReaderSlotsGoOnTheKpiWriterOnly) {
+  QosOverrides overrides;
+  overrides.kpi_filtered_readers_max = 500;
+  auto participant = make_test_participant("qos", overrides);
+  const auto& kpi = participant->create_writer(TopicId::link_kpi).get_qos();
+  EXPECT_EQ(kpi.writer_resource_limits().reader_filters_allocation.maximum, 500U);
+  const auto& command = participant->create_writer(TopicId::speed_command).get_qos();
+  EXPECT_EQ(command.writer_resource_limits().reader_filters_allocation.maximum, 32U);  // default
+}
+
+}  // namespace
+}  // namespace skylink::dds
