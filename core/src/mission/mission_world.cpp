@@ -2,6 +2,10 @@
 
 #include "skylink/mission/exact_sampler.hpp"
 #include "skylink/network/cells_csv.hpp"
+#include "skylink/radiomap/radio_map.hpp"
+
+#include <algorithm>
+#include <thread>
 
 namespace skylink {
 namespace {
@@ -26,6 +30,22 @@ MissionWorld::MissionWorld(const Scenario& scenario, Cells cells)
 
 std::unique_ptr<LinkSampler> MissionWorld::make_exact_sampler() const {
   return std::make_unique<ExactSampler>(link_, scenario_.link.handover_hysteresis_dB);
+}
+
+std::shared_ptr<const RadioMap> MissionWorld::radio_map(double altitude_m) const {
+  std::lock_guard lock(maps_mutex_);
+  auto& map = maps_[altitude_m];
+  if (!map) {
+    map = load_or_build_radio_map(scenario_, link_, altitude_m,
+                                  std::max(1u, std::thread::hardware_concurrency()));
+  }
+  return map;
+}
+
+std::unique_ptr<LinkSampler> MissionWorld::make_sampler(double altitude_m) const {
+  if (!scenario_.radio_map.enabled) return make_exact_sampler();
+  return std::make_unique<RadioMapSampler>(radio_map(altitude_m), link_,
+                                           scenario_.link.handover_hysteresis_dB);
 }
 
 Mission MissionWorld::make_mission(std::uint64_t seed) const {

@@ -1,1 +1,1 @@
-target_sources(skylink_core PRIVATE grid.cpp)
+target_sources(skylink_core PRIVATE grid.cpp radio_map.cpp)

@@ -97,7 +97,7 @@ struct LearningConfig {
 struct RadioMapConfig {
   bool enabled = true;
   double step_m = 10.0;
-  std::string cache_dir;  // "" = no disk cache
+  std::string cache_dir;  // "" = $XDG_CACHE_HOME/skylink or ~/.cache/skylink; "none" = no disk cache
 };
 
 struct Scenario {

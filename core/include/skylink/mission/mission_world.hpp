@@ -3,7 +3,9 @@
 // thread makes its own sampler.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "skylink/config/scenario.hpp"
@@ -13,6 +15,8 @@
 #include "skylink/power/rotary_wing_power.hpp"
 
 namespace skylink {
+
+class RadioMap;
 
 class MissionWorld {
  public:
@@ -27,6 +31,13 @@ class MissionWorld {
   // A sampler for one thread: the exact model.
   std::unique_ptr<LinkSampler> make_exact_sampler() const;
 
+  // The sampler missions use, for one thread: the radio map cache when radio_map.enabled
+  // (built on first use per altitude, on every core), the exact model otherwise.
+  std::unique_ptr<LinkSampler> make_sampler(double altitude_m) const;
+
+  // The radio map of one altitude, built (or loaded from radio_map.cache_dir) on first use.
+  std::shared_ptr<const RadioMap> radio_map(double altitude_m) const;
+
   // A mission on the scenario's random-direction path for this seed.
   Mission make_mission(std::uint64_t seed) const;
   Mission make_mission(MissionPlan plan) const;
@@ -36,6 +47,9 @@ class MissionWorld {
   LinkModel link_;
   RotaryWingPower power_;
   std::shared_ptr<const std::vector<std::int32_t>> cell_ids_;
+  // Radio maps by altitude, built on first use; guarded because workers share the world.
+  mutable std::mutex maps_mutex_;
+  mutable std::map<double, std::shared_ptr<const RadioMap>> maps_;
 };
 
 }  // namespace skylink
