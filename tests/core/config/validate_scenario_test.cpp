@@ -1,0 +1,327 @@
+// validate_scenario(): each range rule on its own, the cross-field rules, non-finite values in
+// every numeric field, and that every error is reported, not just the first.
+#include "skylink/config/validate_scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <limits>
+
+#include "config_test_support.hpp"
+#include "skylink/config/load_scenario.hpp"
+
+namespace skylink {
+namespace {
+
+using test::find_error;
+using test::has_error;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(ValidateScenario, DefaultsAreValid) {
+  const FieldErrors errors = validate_scenario(Scenario{});
+  EXPECT_TRUE(errors.empty()) << format_errors(errors);
+}
+
+struct RuleCase {
+  const char* name;
+  std::function<void(Scenario&)> break_it;
+  const char* field;  // the one field the error must name
+};
+
+void PrintTo(const RuleCase& rule, std::ostream* os) {
+  *os << rule.name;
+}
+
+class ValidateRule : public ::testing::TestWithParam<RuleCase> {};
+
+TEST_P(ValidateRule, ReportsExactlyTheBrokenField) {
+  Scenario scenario;
+  GetParam().break_it(scenario);
+  const FieldErrors errors = validate_scenario(scenario);
+  ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+  EXPECT_EQ(errors[0].field, GetParam().field) << format_errors(errors);
+  EXPECT_FALSE(errors[0].allowed.empty());
+}
+
+// One case per rule, each just outside the allowed range (or exactly on an open end).
+const RuleCase kRules[] = {
+    {"layout_unknown", [](Scenario& s) { s.network.layout = "grid"; }, "network.layout"},
+    {"csv_without_file", [](Scenario& s) { s.network.layout = "csv"; }, "network.cells_csv"},
+    {"isd_zero", [](Scenario& s) { s.network.isd_m = 0.0; }, "network.isd_m"},
+    {"isd_negative", [](Scenario& s) { s.network.isd_m = -1000.0; }, "network.isd_m"},
+    {"area_width_zero", [](Scenario& s) { s.network.area_m[0] = 0.0; }, "network.area_m[0]"},
+    {"area_height_negative", [](Scenario& s) { s.network.area_m[1] = -1.0; }, "network.area_m[1]"},
+    {"bs_height_zero", [](Scenario& s) { s.network.bs_height_m = 0.0; }, "network.bs_height_m"},
+    {"bs_height_high", [](Scenario& s) { s.network.bs_height_m = 300.5; }, "network.bs_height_m"},
+    {"tx_power_low", [](Scenario& s) { s.network.tx_power_dBm = -30.5; }, "network.tx_power_dBm"},
+    {"tx_power_high", [](Scenario& s) { s.network.tx_power_dBm = 80.5; }, "network.tx_power_dBm"},
+    {"prb_total_zero", [](Scenario& s) { s.network.prb_total = 0; }, "network.prb_total"},
+    {"prb_total_high", [](Scenario& s) { s.network.prb_total = 276; }, "network.prb_total"},
+    {"carrier_at_lower_end", [](Scenario& s) { s.network.carrier_GHz = 0.5; },
+     "network.carrier_GHz"},
+    {"carrier_high", [](Scenario& s) { s.network.carrier_GHz = 28.0; }, "network.carrier_GHz"},
+    {"no_sectors", [](Scenario& s) { s.network.sector_azimuths_deg.clear(); },
+     "network.sector_azimuths_deg"},
+    {"sector_infinite", [](Scenario& s) { s.network.sector_azimuths_deg[2] = kInf; },
+     "network.sector_azimuths_deg[2]"},
+    {"too_many_hex_sites", [](Scenario& s) { s.network.isd_m = 10.0; }, "network.isd_m"},
+    {"elements_zero", [](Scenario& s) { s.antenna.elements = 0; }, "antenna.elements"},
+    {"elements_high", [](Scenario& s) { s.antenna.elements = 65; }, "antenna.elements"},
+    {"spacing_zero", [](Scenario& s) { s.antenna.spacing_wavelengths = 0.0; },
+     "antenna.spacing_wavelengths"},
+    {"spacing_high", [](Scenario& s) { s.antenna.spacing_wavelengths = 4.5; },
+     "antenna.spacing_wavelengths"},
+    {"tilt_negative", [](Scenario& s) { s.antenna.electrical_tilt_deg = -1.0; },
+     "antenna.electrical_tilt_deg"},
+    {"tilt_high", [](Scenario& s) { s.antenna.electrical_tilt_deg = 181.0; },
+     "antenna.electrical_tilt_deg"},
+    {"element_gain_high", [](Scenario& s) { s.antenna.element_gain_dBi = 31.0; },
+     "antenna.element_gain_dBi"},
+    {"vertical_beamwidth_zero", [](Scenario& s) { s.antenna.vertical_beamwidth_deg = 0.0; },
+     "antenna.vertical_beamwidth_deg"},
+    {"horizontal_beamwidth_high", [](Scenario& s) { s.antenna.horizontal_beamwidth_deg = 361.0; },
+     "antenna.horizontal_beamwidth_deg"},
+    {"sidelobe_negative", [](Scenario& s) { s.antenna.vertical_sidelobe_dB = -1.0; },
+     "antenna.vertical_sidelobe_dB"},
+    {"front_back_high", [](Scenario& s) { s.antenna.front_back_ratio_dB = 101.0; },
+     "antenna.front_back_ratio_dB"},
+    {"nakagami_los_low", [](Scenario& s) { s.channel.nakagami_m_los = 0.49; },
+     "channel.nakagami_m_los"},
+    {"nakagami_nlos_infinite", [](Scenario& s) { s.channel.nakagami_m_nlos = kInf; },
+     "channel.nakagami_m_nlos"},
+    {"noise_low", [](Scenario& s) { s.channel.noise_dBm_per_Hz = -221.0; },
+     "channel.noise_dBm_per_Hz"},
+    {"noise_high", [](Scenario& s) { s.channel.noise_dBm_per_Hz = -99.0; },
+     "channel.noise_dBm_per_Hz"},
+    {"prb_uav_zero", [](Scenario& s) { s.link.prb_uav = 0; }, "link.prb_uav"},
+    {"prb_uav_above_total", [](Scenario& s) { s.link.prb_uav = 51; }, "link.prb_uav"},
+    {"prb_bandwidth_zero", [](Scenario& s) { s.link.prb_bandwidth_Hz = 0.0; },
+     "link.prb_bandwidth_Hz"},
+    {"target_rate_negative", [](Scenario& s) { s.link.target_rate_bps = -1.0; },
+     "link.target_rate_bps"},
+    {"hysteresis_negative", [](Scenario& s) { s.link.handover_hysteresis_dB = -0.5; },
+     "link.handover_hysteresis_dB"},
+    {"hysteresis_high", [](Scenario& s) { s.link.handover_hysteresis_dB = 20.5; },
+     "link.handover_hysteresis_dB"},
+    {"rate_step_zero", [](Scenario& s) { s.link.rate_step = 0.0; }, "link.rate_step"},
+    {"rate_step_high", [](Scenario& s) { s.link.rate_step = 2.5; }, "link.rate_step"},
+    {"altitude_20", [](Scenario& s) { s.uav.altitude_m = 20.0; }, "uav.altitude_m"},
+    {"altitude_at_lower_end", [](Scenario& s) { s.uav.altitude_m = kMinAltitude_m; },
+     "uav.altitude_m"},
+    {"altitude_301", [](Scenario& s) { s.uav.altitude_m = 301.0; }, "uav.altitude_m"},
+    {"altitude_nan", [](Scenario& s) { s.uav.altitude_m = kNan; }, "uav.altitude_m"},
+    {"v_min_zero", [](Scenario& s) { s.uav.v_min_mps = 0.0; }, "uav.v_min_mps"},
+    {"v_min_above_v_max", [](Scenario& s) { s.uav.v_min_mps = 31.0; }, "uav.v_max_mps"},
+    {"v_max_high", [](Scenario& s) { s.uav.v_max_mps = 101.0; }, "uav.v_max_mps"},
+    {"v_step_zero", [](Scenario& s) { s.uav.v_step_mps = 0.0; }, "uav.v_step_mps"},
+    {"v_step_above_span", [](Scenario& s) { s.uav.v_step_mps = 29.5; }, "uav.v_step_mps"},
+    {"too_many_speeds", [](Scenario& s) { s.uav.v_step_mps = 0.001; }, "uav.v_step_mps"},
+    {"a_max_zero", [](Scenario& s) { s.uav.a_max_mps2 = 0.0; }, "uav.a_max_mps2"},
+    {"blade_power_zero", [](Scenario& s) { s.uav.power.blade_profile_power_W = 0.0; },
+     "uav.power.blade_profile_power_W"},
+    {"induced_power_negative", [](Scenario& s) { s.uav.power.induced_power_W = -1.0; },
+     "uav.power.induced_power_W"},
+    {"tip_speed_infinite", [](Scenario& s) { s.uav.power.tip_speed_mps = kInf; },
+     "uav.power.tip_speed_mps"},
+    {"induced_velocity_zero", [](Scenario& s) { s.uav.power.induced_velocity_mps = 0.0; },
+     "uav.power.induced_velocity_mps"},
+    {"drag_ratio_zero", [](Scenario& s) { s.uav.power.fuselage_drag_ratio = 0.0; },
+     "uav.power.fuselage_drag_ratio"},
+    {"air_density_zero", [](Scenario& s) { s.uav.power.air_density_kg_per_m3 = 0.0; },
+     "uav.power.air_density_kg_per_m3"},
+    {"solidity_zero", [](Scenario& s) { s.uav.power.rotor_solidity = 0.0; },
+     "uav.power.rotor_solidity"},
+    {"disc_area_zero", [](Scenario& s) { s.uav.power.rotor_disc_area_m2 = 0.0; },
+     "uav.power.rotor_disc_area_m2"},
+    {"path_length_zero", [](Scenario& s) { s.mission.path_length_m = 0.0; },
+     "mission.path_length_m"},
+    {"segments_zero", [](Scenario& s) { s.mission.segments = 0; }, "mission.segments"},
+    {"segments_high", [](Scenario& s) { s.mission.segments = 1'000'001; }, "mission.segments"},
+    {"leg_length_zero", [](Scenario& s) { s.mission.leg_length_m = 0.0; }, "mission.leg_length_m"},
+    {"boundary_unknown", [](Scenario& s) { s.mission.boundary = "wrap"; }, "mission.boundary"},
+    {"sample_spacing_zero", [](Scenario& s) { s.mission.sample_spacing_m = 0.0; },
+     "mission.sample_spacing_m"},
+    // 10 000 m / 200 segments = 50 m per segment.
+    {"sample_spacing_above_segment", [](Scenario& s) { s.mission.sample_spacing_m = 50.5; },
+     "mission.sample_spacing_m"},
+    // 10 000 m / 1e-5 m = 1e9 samples, above the 1e8 guard.
+    {"too_many_samples", [](Scenario& s) { s.mission.sample_spacing_m = 1e-5; },
+     "mission.sample_spacing_m"},
+    {"beta_v_negative", [](Scenario& s) { s.learning.beta_v = -0.1; }, "learning.beta_v"},
+    {"beta_d_nan", [](Scenario& s) { s.learning.beta_d = kNan; }, "learning.beta_d"},
+    {"beta_h_infinite", [](Scenario& s) { s.learning.beta_h = kInf; }, "learning.beta_h"},
+    {"beta_p_negative", [](Scenario& s) { s.learning.beta_p = -1.0; }, "learning.beta_p"},
+    {"c_zero", [](Scenario& s) { s.learning.c = 0.0; }, "learning.c"},
+    {"window_zero", [](Scenario& s) { s.learning.window_segments = 0; },
+     "learning.window_segments"},
+    {"discount_zero", [](Scenario& s) { s.learning.discount = 0.0; }, "learning.discount"},
+    {"discount_high", [](Scenario& s) { s.learning.discount = 1.01; }, "learning.discount"},
+    {"weight_negative",
+     [](Scenario& s) {
+       s.learning.objective_weights = {-0.25, 0.5, 0.5, 0.25};
+     },
+     "learning.objective_weights[0]"},
+    {"weights_sum_high",
+     [](Scenario& s) {
+       s.learning.objective_weights = {0.3, 0.3, 0.3, 0.3};
+     },
+     "learning.objective_weights"},
+    {"weights_sum_off_by_1e_8",
+     [](Scenario& s) {
+       s.learning.objective_weights = {0.25, 0.25, 0.25, 0.25 + 1e-8};
+     },
+     "learning.objective_weights"},
+    {"map_step_zero", [](Scenario& s) { s.radio_map.step_m = 0.0; }, "radio_map.step_m"},
+    {"map_step_high", [](Scenario& s) { s.radio_map.step_m = 1000.5; }, "radio_map.step_m"},
+    // (6000 / 0.5 + 1)^2 = 1.44e8 grid points, above the 1e8 guard.
+    {"too_many_map_points", [](Scenario& s) { s.radio_map.step_m = 0.5; }, "radio_map.step_m"},
+};
+
+INSTANTIATE_TEST_SUITE_P(EveryRule, ValidateRule, ::testing::ValuesIn(kRules),
+                         [](const auto& test_info) { return std::string(test_info.param.name); });
+
+TEST(ValidateScenario, BoundaryValuesAreAccepted) {
+  Scenario s;
+  s.network.bs_height_m = 300.0;
+  s.network.tx_power_dBm = -30.0;
+  s.network.prb_total = 1;
+  s.link.prb_uav = 1;
+  s.network.carrier_GHz = 6.0;
+  s.antenna.elements = 64;
+  s.antenna.electrical_tilt_deg = 180.0;
+  s.channel.nakagami_m_los = 0.5;
+  s.channel.noise_dBm_per_Hz = -220.0;
+  s.link.handover_hysteresis_dB = 20.0;
+  s.link.rate_step = 2.0;
+  s.uav.altitude_m = kMaxAltitude_m;
+  s.uav.v_max_mps = 100.0;
+  s.uav.v_step_mps = 99.0;  // = v_max - v_min
+  s.learning.beta_v = 0.0;
+  s.learning.discount = 1.0;
+  s.learning.objective_weights = {1.0, 0.0, 0.0, 0.0};
+  s.mission.sample_spacing_m = 50.0;  // = 10 000 m / 200 segments
+  s.radio_map.step_m = 1000.0;
+  const FieldErrors errors = validate_scenario(s);
+  EXPECT_TRUE(errors.empty()) << format_errors(errors);
+}
+
+TEST(ValidateScenario, WeightsMayMissOneByLessThan1e9) {
+  Scenario s;
+  s.learning.objective_weights = {0.1, 0.2, 0.3, 0.4 + 1e-12};
+  EXPECT_TRUE(validate_scenario(s).empty());
+}
+
+TEST(ValidateScenario, EqualSpeedsAcceptAnyPositiveStep) {
+  Scenario s;
+  s.uav.v_min_mps = 10.0;
+  s.uav.v_max_mps = 10.0;
+  s.uav.v_step_mps = 5.0;
+  EXPECT_TRUE(validate_scenario(s).empty());
+}
+
+TEST(ValidateScenario, CsvLayoutWithAFileIsValid) {
+  Scenario s;
+  s.network.layout = "csv";
+  s.network.cells_csv = "cells.csv";
+  s.network.isd_m = 1e-3;  // the hex-site guard applies to the hex layout only
+  EXPECT_TRUE(validate_scenario(s).empty());
+}
+
+TEST(ValidateScenario, DisabledRadioMapSkipsTheGridGuard) {
+  Scenario s;
+  s.radio_map.enabled = false;
+  s.radio_map.step_m = 0.01;
+  EXPECT_TRUE(validate_scenario(s).empty());
+}
+
+TEST(ValidateScenario, MessagesNameFieldValueAndRange) {
+  Scenario s;
+  s.uav.altitude_m = 301.0;
+  s.link.prb_uav = 60;
+  s.learning.discount = 0.0;
+  const FieldErrors errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 3u) << format_errors(errors);
+  EXPECT_EQ(find_error(errors, "uav.altitude_m")->to_string(),
+            "uav.altitude_m: got 301, allowed (22.5, 300]");
+  EXPECT_EQ(find_error(errors, "link.prb_uav")->to_string(),
+            "link.prb_uav: got 60, allowed [1, 50]");
+  EXPECT_EQ(find_error(errors, "learning.discount")->to_string(),
+            "learning.discount: got 0, allowed (0, 1]");
+}
+
+TEST(ValidateScenario, ReportsEveryError) {
+  Scenario s;
+  s.network.isd_m = -1.0;
+  s.antenna.elements = 0;
+  s.channel.nakagami_m_los = 0.0;
+  s.link.rate_step = 0.0;
+  s.uav.altitude_m = 10.0;
+  s.uav.power.rotor_solidity = -0.05;
+  s.mission.boundary = "";
+  s.learning.c = -1.0;
+  s.radio_map.step_m = -10.0;
+  const FieldErrors errors = validate_scenario(s);
+  EXPECT_EQ(errors.size(), 9u) << format_errors(errors);
+  for (const char* field : {"network.isd_m", "antenna.elements", "channel.nakagami_m_los",
+                            "link.rate_step", "uav.altitude_m", "uav.power.rotor_solidity",
+                            "mission.boundary", "learning.c", "radio_map.step_m"}) {
+    EXPECT_TRUE(has_error(errors, field));
+  }
+}
+
+TEST(ValidateScenario, BadSpeedBoundsDoNotCascade) {
+  Scenario s;
+  s.uav.v_min_mps = kNan;  // reported once; v_max and v_step are then checked on their own
+  const FieldErrors errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+  EXPECT_EQ(errors[0].field, "uav.v_min_mps");
+}
+
+// Builds "a:\n  b:\n    c: value\n" from the dotted path "a.b.c".
+std::string yaml_setting(const std::string& dotted_path, const std::string& value) {
+  std::string yaml;
+  std::string indent;
+  std::size_t start = 0;
+  for (std::size_t dot = dotted_path.find('.'); dot != std::string::npos;
+       dot = dotted_path.find('.', start)) {
+    yaml += indent + dotted_path.substr(start, dot - start) + ":\n";
+    indent += "  ";
+    start = dot + 1;
+  }
+  return yaml + indent + dotted_path.substr(start) + ": " + value + "\n";
+}
+
+// For every key that accepts a number (or a list of them), .nan, .inf and -.inf must each be
+// refused by validation, naming that key.
+TEST(ValidateScenario, NonFiniteValuesAreRefusedInEveryNumericField) {
+  const std::vector<std::string> values = {".nan", ".inf", "-.inf"};
+  int numeric_keys = 0;
+  for (const auto& key : scenario_key_paths()) {
+    if (load_scenario_text(yaml_setting(key, "abc")).scenario) continue;  // a string key
+    bool numeric = false;
+    for (const auto& value : values) {
+      // Try the value as a scalar, then as lists of the lengths the scenario uses.
+      for (const std::string& text :
+           {value, "[" + value + ", " + value + "]", "[1, 1, 1, " + value + "]"}) {
+        ScenarioLoad load = load_scenario_text(yaml_setting(key, text));
+        if (!load.scenario) continue;
+        numeric = true;
+        const FieldErrors errors = validate_scenario(*load.scenario);
+        const bool named = std::any_of(errors.begin(), errors.end(), [&](const FieldError& e) {
+          return e.field.rfind(key, 0) == 0;
+        });
+        EXPECT_TRUE(named) << key << " = " << text << " passed validation";
+        break;
+      }
+    }
+    numeric_keys += numeric ? 1 : 0;
+  }
+  // 56 keys less the 12 that take no float: layout, cells_csv, prb_total, elements, array_gain,
+  // prb_uav, segments, boundary, seed, window_segments, enabled, cache_dir; so 44.
+  EXPECT_EQ(numeric_keys, 44);
+}
+
+}  // namespace
+}  // namespace skylink
