@@ -1,0 +1,1 @@
+skylink_add_test(antenna_test element_pattern_test.cpp array_factor_test.cpp)

@@ -1,0 +1,1 @@
+skylink_add_test(radiomap_test grid_spec_test.cpp evaluate_grid_test.cpp summarise_grid_test.cpp)
