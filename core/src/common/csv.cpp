@@ -35,7 +35,10 @@ std::optional<double> parse_csv_number(const std::string& field) {
   double value = 0.0;
   const char* begin = field.data();
   const char* end = begin + field.size();
-  if (*begin == '+') ++begin;
+  if (*begin == '+') {
+    ++begin;  // from_chars takes no '+'; it must not take a second sign either ("+-1")
+    if (begin == end || *begin == '-') return std::nullopt;
+  }
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc() || ptr != end) return std::nullopt;
   return value;

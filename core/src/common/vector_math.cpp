@@ -7,7 +7,9 @@ namespace skylink {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// Cody-Waite split of 2 pi, so that x - k 2 pi keeps full precision for |k| < 2^20.
+// 2 pi as the nearest double plus the remainder. x - k 2 pi is formed with fused
+// multiply-adds, so each step rounds once: the reduced argument is exact to a few ulps for
+// any |k| below 2^30, with or without FMA hardware (std::fma is exact in software too).
 constexpr double kTwoPiHigh = 6.28318530717958623200e+00;
 constexpr double kTwoPiLow = 2.44929359829470635445e-16;
 // Adding and subtracting 1.5 * 2^52 rounds a double of magnitude < 2^51 to an integer.
@@ -15,7 +17,7 @@ constexpr double kRoundMagic = 6755399441055744.0;
 
 inline double cos_one(double x) {
   const double k = (x * (1.0 / (2.0 * kPi)) + kRoundMagic) - kRoundMagic;
-  const double r = std::fabs((x - k * kTwoPiHigh) - k * kTwoPiLow);  // r in [0, pi]
+  const double r = std::fabs(std::fma(-k, kTwoPiLow, std::fma(-k, kTwoPiHigh, x)));  // [0, pi]
   const bool fold = r > kPi / 2.0;  // cos(r) = -cos(pi - r)
   const double t = fold ? kPi - r : r;
   // Taylor series of cos on [0, pi/2] to t^22/22!, remainder (pi/2)^24/24! < 1e-19,

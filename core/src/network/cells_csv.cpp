@@ -27,6 +27,7 @@ ColumnRange range_of(const std::string& column) {
   if (column == "azimuth_deg") return {-360.0, 360.0, "[-360, 360]"};
   if (column == "tilt_deg") return {0.0, 180.0, "[0, 180]"};
   if (column == "tx_power_dBm") return {-30.0, 80.0, "[-30, 80]"};
+  if (column == "cell_id" || column == "site_id") return {0.0, 2147483647.0, "[0, 2147483647]"};
   return {-1e7, 1e7, "[-1e7, 1e7]"};
 }
 
@@ -50,6 +51,9 @@ CellsLoad read_cells_csv(std::istream& in, const std::string& source_name,
   std::vector<int> index(kRequiredColumns.size(), -1);
   int power_index = -1;
   for (std::size_t c = 0; c < header.size(); ++c) {
+    for (std::size_t earlier = 0; earlier < c; ++earlier) {
+      if (header[earlier] == header[c]) error(1, "header", header[c], "each column named once");
+    }
     bool known = false;
     for (std::size_t r = 0; r < kRequiredColumns.size(); ++r) {
       if (header[c] == kRequiredColumns[r]) {
@@ -101,7 +105,7 @@ CellsLoad read_cells_csv(std::istream& in, const std::string& source_name,
     if (power_index >= 0) parse(power_index, kOptionalPower, values[7]);
     if (!row_ok) continue;
     for (int r : {0, 1}) {
-      if (values[r] != std::floor(values[r]) || values[r] < 0 || values[r] > 2e9) {
+      if (values[r] != std::floor(values[r])) {
         error(line, kRequiredColumns[static_cast<std::size_t>(r)], fields[static_cast<std::size_t>(index[static_cast<std::size_t>(r)])],
               "a non-negative integer");
         row_ok = false;
