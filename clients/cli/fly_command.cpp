@@ -22,6 +22,7 @@ struct FlyOptions {
   bool seed_given = false;
   std::string out;
   bool plot = true;
+  bool exact = false;
 };
 
 // The serving-cell background of trajectory.png, at a coarse step: it is only a picture.
@@ -47,6 +48,7 @@ void add_fly_command(CLI::App& app, int& exit_code) {
       ->each([o](const std::string&) { o->seed_given = true; });
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_flag("!--no-plot", o->plot, "Skip trajectory.png");
+  cmd->add_flag("--exact", o->exact, "Exact link model for every sample (no radio map cache)");
   cmd->callback([o, &exit_code] {
     exit_code = run_command("fly", [&] {
       Scenario scenario = client::load_scenario_arg(o->config);
@@ -57,12 +59,14 @@ void add_fly_command(CLI::App& app, int& exit_code) {
       auto policy = make_policy(spec, mission.plan().speeds_mps, scenario.learning,
                                 scenario.mission.seed);
       const RewardFunction reward(scenario.learning, mission.plan().speeds_mps, world.power());
-      auto sampler = world.make_exact_sampler();
+      auto sampler = o->exact ? world.make_exact_sampler()
+                              : world.make_sampler(scenario.uav.altitude_m);
       client::ensure_directory(o->out);
       client::write_effective_scenario(o->out, scenario);
-      spdlog::info("fly: policy={} seed={} path={} m segments={} sampling={} m h={} m", spec.text,
-                   scenario.mission.seed, mission.plan().trajectory->length_m(),
-                   mission.plan().segments, mission.plan().sample_spacing_m, scenario.uav.altitude_m);
+      spdlog::info("fly: policy={} seed={} path={} m segments={} sampling={} m h={} m link={}",
+                   spec.text, scenario.mission.seed, mission.plan().trajectory->length_m(),
+                   mission.plan().segments, mission.plan().sample_spacing_m, scenario.uav.altitude_m,
+                   o->exact || !scenario.radio_map.enabled ? "exact" : "radio map");
 
       const auto t0 = std::chrono::steady_clock::now();
       MissionRun run = run_mission(mission, *policy, reward, *sampler, true);

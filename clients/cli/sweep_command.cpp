@@ -26,6 +26,7 @@ struct SweepOptions {
   unsigned threads = 0;
   std::string out;
   bool plot = true;
+  bool exact = false;
 };
 
 void write_sweep_csv(const SweepResult& result, const std::string& path) {
@@ -67,6 +68,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: every core)");
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_flag("!--no-plot", o->plot, "Skip sweep.png");
+  cmd->add_flag("--exact", o->exact, "Exact link model for every sample (no radio map cache)");
   cmd->callback([o, &exit_code] {
     exit_code = run_command("sweep", [&] {
       const Scenario scenario = client::load_scenario_arg(o->config);
@@ -76,6 +78,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       spec.runs = o->runs;
       spec.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
       spec.base_seed = scenario.mission.seed;
+      spec.exact = o->exact;
       spec.weights = scenario.learning.objective_weights;
       FieldErrors errors;
       if (!o->weights.empty()) {
@@ -100,8 +103,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       const MissionWorld world(scenario);
       client::ensure_directory(o->out);
       client::write_effective_scenario(o->out, scenario);
-      spdlog::info("sweep: {} over {} values x {} runs, policies random+{}, {} threads", spec.param,
-                   spec.values.size(), spec.runs, o->policies, spec.threads);
+      spdlog::info("sweep: {} over {} values x {} runs, policies random+{}, {} threads, {} link",
+                   spec.param, spec.values.size(), spec.runs, o->policies, spec.threads,
+                   spec.exact || !scenario.radio_map.enabled ? "exact" : "radio map");
       const auto t0 = std::chrono::steady_clock::now();
       client::ProgressBar bar("sweep", spec.runs);
       const SweepResult result =

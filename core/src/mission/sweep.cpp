@@ -126,10 +126,11 @@ SweepResult run_sweep(const MissionWorld& world, const SweepSpec& spec,
   std::exception_ptr failure;
   auto worker = [&] {
     try {
-    auto exact = world.make_exact_sampler();
+    auto sampler = spec.exact ? world.make_exact_sampler()
+                              : world.make_sampler(world.scenario().uav.altitude_m);
     for (std::size_t r = next++; r < runs; r = next++) {
       const MissionPlan plan = make_mission_plan(world.scenario(), spec.base_seed + r);
-      const std::vector<LinkState> states = record_path_states(plan, *exact);
+      const std::vector<LinkState> states = record_path_states(plan, *sampler);
       benchmark[r] = fly(world, plan, benchmark_spec, world.scenario().learning, states);
       for (std::size_t v = 0; v < values; ++v) {
         for (std::size_t p = 0; p < learners; ++p) {

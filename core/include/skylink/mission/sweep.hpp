@@ -23,6 +23,7 @@ struct SweepSpec {
   std::array<double, 4> weights{0.25, 0.25, 0.25, 0.25};
   unsigned threads = 1;
   std::uint64_t base_seed = 1;
+  bool exact = false;  // true: the exact model for every path; false: world.make_sampler()
 };
 
 // Every field of SweepSpec against its range, with the names of the CLI options.
