@@ -1,0 +1,13 @@
+skylink_add_test(mission_test
+  mission_test_support.cpp
+  acceleration_constraint_test.cpp
+  fly_segment_errors_test.cpp
+  hysteresis_test.cpp
+  objective_test.cpp
+  policy_spec_test.cpp
+  replay_equivalence_test.cpp
+  reproducibility_test.cpp
+  reward_test.cpp
+  segment_bookkeeping_test.cpp
+  segment_energy_test.cpp
+  ucb_mission_test.cpp)
