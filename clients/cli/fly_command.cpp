@@ -45,6 +45,7 @@ void add_fly_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--policy", o->policy, "ucb | random | fixed:V | swucb | ducb | thompson")
       ->required();
   cmd->add_option("--seed", o->seed, "Mission seed (default: mission.seed of the scenario)")
+      ->check(CLI::NonNegativeNumber)
       ->each([o](const std::string&) { o->seed_given = true; });
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_flag("!--no-plot", o->plot, "Skip trajectory.png");

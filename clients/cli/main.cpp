@@ -25,6 +25,11 @@ int main(int argc, char** argv) {
   skylink::cli::add_cells_command(app, exit_code);
   skylink::cli::add_fly_command(app, exit_code);
   skylink::cli::add_sweep_command(app, exit_code);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; any other command-line error is bad input: exit 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   return exit_code;
 }

@@ -92,7 +92,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         spec.policies = parse_policy_list(o->policies);
         // Build each learner once up front so that a bad fixed:V fails here, not mid-sweep.
         const MissionPlan probe = make_mission_plan(scenario, spec.base_seed);
-        for (const auto& p : spec.policies) make_policy(p, probe.speeds_mps, scenario.learning, 1);
+        for (const auto& p : spec.policies) {
+          make_policy(p, probe.speeds_mps, scenario.learning, 1, "--policies");
+        }
       } catch (const InputError& e) {
         errors.insert(errors.end(), e.errors().begin(), e.errors().end());
       }

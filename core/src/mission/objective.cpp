@@ -32,11 +32,16 @@ double objective_f(const IndicatorMeans& policy, const IndicatorMeans& benchmark
                             indicator_ratio(policy.mean_power_W, benchmark.mean_power_W),
                             indicator_ratio(policy.disconnected_s, benchmark.disconnected_s),
                             indicator_ratio(policy.ho_rate_per_s, benchmark.ho_rate_per_s)};
-  double f = 0.0;
+  // Divided by the sum of the weights: that sum is 1 up to rounding, and with every ratio 1
+  // (the benchmark against itself) numerator and denominator are then the same sum, so the
+  // benchmark gets f = 1 exactly whatever the weights.
+  double f = 0.0, weight_sum = 0.0;
   for (int i = 0; i < 4; ++i) {
-    if (weights[i] != 0.0) f += weights[i] * ratios[i];  // a PI with weight 0 drops out
+    if (weights[i] == 0.0) continue;  // a PI with weight 0 drops out, even an infinite ratio
+    f += weights[i] * ratios[i];
+    weight_sum += weights[i];
   }
-  return f;
+  return weight_sum > 0.0 ? f / weight_sum : 0.0;
 }
 
 }  // namespace skylink

@@ -52,7 +52,7 @@ std::vector<PolicySpec> parse_policy_list(const std::string& comma_separated,
 std::unique_ptr<SpeedPolicy> make_policy(const PolicySpec& spec,
                                          const std::vector<double>& speeds_mps,
                                          const LearningConfig& learning,
-                                         std::uint64_t mission_seed) {
+                                         std::uint64_t mission_seed, const std::string& field) {
   const std::size_t arms = speeds_mps.size();
   const std::uint64_t seed = Rng::derive_seed(mission_seed, kPolicyRngStream);
   if (spec.kind == "ucb") return make_ucb_policy(arms, learning.c);
@@ -67,11 +67,11 @@ std::unique_ptr<SpeedPolicy> make_policy(const PolicySpec& spec,
     for (std::size_t k = 0; k < arms; ++k) {
       if (std::abs(speeds_mps[k] - spec.fixed_speed_mps) < 1e-9) return make_fixed_policy(arms, k);
     }
-    throw InputError({{"--policy", spec.text,
+    throw InputError({{field, spec.text,
                        "fixed:V with V in the speed set {" + format_number(speeds_mps.front()) +
                            ", ..., " + format_number(speeds_mps.back()) + "} m/s"}});
   }
-  throw InputError({{"--policy", spec.text, kAllowed}});
+  throw InputError({{field, spec.text, kAllowed}});
 }
 
 }  // namespace skylink

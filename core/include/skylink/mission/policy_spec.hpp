@@ -27,9 +27,11 @@ std::vector<PolicySpec> parse_policy_list(const std::string& comma_separated,
 inline constexpr std::uint64_t kPolicyRngStream = 0x706F6C69;  // "poli"
 
 // Throws InputError when a fixed speed is not in the speed set.
+// `field` names the option the spec came from in error messages.
 std::unique_ptr<SpeedPolicy> make_policy(const PolicySpec& spec,
                                          const std::vector<double>& speeds_mps,
                                          const LearningConfig& learning,
-                                         std::uint64_t mission_seed);
+                                         std::uint64_t mission_seed,
+                                         const std::string& field = "--policy");
 
 }  // namespace skylink
