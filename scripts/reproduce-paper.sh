@@ -39,5 +39,6 @@ has fig4 && sweep fig4-beta-h beta_h 0,1,2,3,5,10,15,20
 has fig5 && sweep fig5-beta-d beta_d 0,0.5,1,2,3,5,8,10
 has fig6 && sweep fig6-beta-p-equal beta_p 0,0.5,1,2,5,10,20,40
 has fig6 && sweep fig6-beta-p-power beta_p 0,0.5,1,2,5,10,20,40 --weights 0.1,0.5,0.2,0.2
+has fig6 && sweep fig6-beta-p-time beta_p 0,0.5,1,2,5,10,20,40 --weights 0.7,0.1,0.1,0.1
 has policies && sweep policies-beta-v beta_v 1,2 --policies ucb,swucb,ducb,thompson
 exit 0
