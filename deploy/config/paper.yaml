@@ -75,5 +75,5 @@ learning:
 
 radio_map:
   enabled: true                   # precompute link state on a grid per altitude (design brief)
-  step_m: 10                      # m, grid spacing of the radio map (design brief)
+  step_m: 5                       # m, grid spacing of the radio map (design brief)
   cache_dir: ""                   # cached maps; "" = $XDG_CACHE_HOME/skylink or ~/.cache/skylink, none = off (design brief)

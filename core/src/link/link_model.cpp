@@ -103,7 +103,10 @@ void LinkModel::compute_powers(const Position3& p, LinkWorkspace& ws) const {
   ws.site_d2d_sq = ws.site_dx.square() + ws.site_dy.square();
   ws.site_d3d = (ws.site_d2d_sq + ws.site_dz.square()).sqrt().max(kMinDistance_m);
   ws.site_cos_theta = ws.site_dz / ws.site_d3d;
-  ws.site_theta_deg = ws.site_cos_theta.acos() * (180.0 / kPi);
+  // theta = atan2(d2D, dz), vectorised (Eigen's acos is a scalar loop); site_p_los holds d2D.
+  ws.site_p_los = ws.site_d2d_sq.sqrt();
+  vector_atan2(ws.site_p_los.data(), ws.site_dz.data(), ws.site_theta_deg.data(), sites);
+  ws.site_theta_deg *= 180.0 / kPi;
   vector_atan2(ws.site_dy.data(), ws.site_dx.data(), ws.site_phi_deg.data(), sites);
   ws.site_phi_deg *= 180.0 / kPi;
   ws.site_log10_d3d = ws.site_d3d.log() * (1.0 / std::numbers::ln10);
@@ -140,9 +143,11 @@ void LinkModel::compute_powers(const Position3& p, LinkWorkspace& ws) const {
   out.all_los = pl.always_los;
   if (!pl.always_los) {
     // TR 36.777 Table B-1: 1 within r_1, r1/d + (1 - r1/d) exp(-d/r2) beyond.
-    ws.site_p_los = pl.r1_m / ws.site_d2d_sq.sqrt().max(pl.r1_m);
-    ws.site_p_los += (1.0 - ws.site_p_los) * (-ws.site_d2d_sq.sqrt() / pl.r2_m).exp() *
-                     (ws.site_d2d_sq > pl.r1_m * pl.r1_m).cast<double>();
+    // site_p_los holds d2D here (see above); turn it into Pr^LoS in place.
+    ws.site_p_los = (ws.site_p_los > pl.r1_m)
+                        .select(pl.r1_m / ws.site_p_los +
+                                    (1.0 - pl.r1_m / ws.site_p_los) * (-ws.site_p_los / pl.r2_m).exp(),
+                                1.0);
     out.los_probability = ws.site_p_los(cell_site_);
     out.all_los = (out.los_probability >= 1.0).all();
     out.mean_nlos_mW = (kDbToNeper * (ws.cell_gain_dB -

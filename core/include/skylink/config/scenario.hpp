@@ -96,7 +96,7 @@ struct LearningConfig {
 // Precomputed link state on a grid per altitude, used for missions (see docs/model.md).
 struct RadioMapConfig {
   bool enabled = true;
-  double step_m = 10.0;
+  double step_m = 5.0;
   std::string cache_dir;  // "" = $XDG_CACHE_HOME/skylink or ~/.cache/skylink; "none" = no disk cache
 };
 

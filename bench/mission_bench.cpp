@@ -1,0 +1,79 @@
+// One mission of the default length (10 km, 200 segments, samples every 1 m) with UCB:
+// from the radio map cache, against the exact model in the same run.
+#include <benchmark/benchmark.h>
+
+#include "skylink/mission/mission_runner.hpp"
+#include "skylink/mission/mission_world.hpp"
+#include "skylink/mission/policy_spec.hpp"
+#include "skylink/mission/replay_sampler.hpp"
+#include "skylink/radiomap/radio_map.hpp"
+
+namespace {
+
+using namespace skylink;
+
+const MissionWorld& world() {
+  static const MissionWorld w{Scenario{}};
+  return w;
+}
+
+// The same scenario with a 5 m radio map.
+const MissionWorld& fine_world() {
+  static const MissionWorld w{[] {
+    Scenario s;
+    s.radio_map.step_m = 5.0;
+    return s;
+  }()};
+  return w;
+}
+
+template <typename MakeSampler>
+void fly(benchmark::State& state, MakeSampler make_sampler) {
+  const MissionWorld& w = world();
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Mission mission = w.make_mission(seed);
+    auto policy = make_policy(parse_policy_spec("ucb"), mission.plan().speeds_mps,
+                              w.scenario().learning, seed);
+    const RewardFunction reward(w.scenario().learning, mission.plan().speeds_mps, w.power());
+    auto sampler = make_sampler(mission.plan());
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(run_mission(mission, *policy, reward, *sampler).summary);
+    seed = seed % 16 + 1;
+  }
+}
+
+void BM_MissionExact(benchmark::State& state) {
+  fly(state, [](const MissionPlan&) { return world().make_exact_sampler(); });
+}
+
+void BM_MissionRadioMap(benchmark::State& state) {
+  world().radio_map(world().scenario().uav.altitude_m);  // built (or loaded) before timing
+  fly(state, [](const MissionPlan& plan) { return world().make_sampler(plan.altitude_m); });
+}
+
+void BM_MissionRadioMap5m(benchmark::State& state) {
+  fine_world().radio_map(fine_world().scenario().uav.altitude_m);
+  fly(state, [](const MissionPlan& plan) { return fine_world().make_sampler(plan.altitude_m); });
+}
+
+// What a sweep does per policy and value: replay a recorded path.
+void BM_MissionReplay(benchmark::State& state) {
+  std::vector<std::vector<LinkState>> paths;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    auto exact = world().make_exact_sampler();
+    paths.push_back(record_path_states(make_mission_plan(world().scenario(), seed), *exact));
+  }
+  fly(state, [&](const MissionPlan& plan) {
+    return std::make_unique<ReplaySampler>(paths[(plan.seed - 1) % 16]);
+  });
+}
+
+}  // namespace
+
+BENCHMARK(BM_MissionExact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionRadioMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionRadioMap5m)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionReplay)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
