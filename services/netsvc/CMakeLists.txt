@@ -1,0 +1,29 @@
+# skylink-netsvc: the library skylink_netsvc (the whole service, testable in-process) and a
+# thin main that maps SIGINT/SIGTERM to a clean stop.
+add_library(skylink_netsvc STATIC
+  src/command_line.cpp
+  src/counters.cpp
+  src/fleet_flight.cpp
+  src/fleet_registry.cpp
+  src/fleet_writers.cpp
+  src/latency_window.cpp
+  src/loggers.cpp
+  src/network_service.cpp
+  src/registration_check.cpp
+  src/registration_desk.cpp
+  src/registry_text.cpp
+  src/sampler_cache.cpp
+  src/segment_flight.cpp
+  src/service_config.cpp
+  src/service_stats.cpp
+  src/timer_thread.cpp
+  src/worker_pool.cpp
+  src/world_cache.cpp)
+target_include_directories(skylink_netsvc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(skylink_netsvc
+  PUBLIC skylink_dds_common skylink_core CLI11::CLI11 spdlog::spdlog Threads::Threads
+  PRIVATE skylink_warnings yaml-cpp)
+
+add_executable(skylink-netsvc main.cpp)
+target_link_libraries(skylink-netsvc PRIVATE skylink_netsvc skylink_warnings)

@@ -1,0 +1,68 @@
+// The service section of skylink-netsvc's configuration: plain structs with defaults, a YAML
+// reader that reports unknown keys and wrong types, and a validator that names the field, the
+// value and the allowed range (deploy/config/netsvc.yaml documents every key).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "skylink/common/field_error.hpp"
+#include "skylink/config/scenario.hpp"
+
+namespace skylink::netsvc {
+
+// lockstep: a segment is flown and its KPI published as soon as its command arrives.
+// realtime: the KPI is published duration_s * time_scale seconds (wall) after the command.
+enum class ClockMode : std::uint8_t { lockstep, realtime };
+
+const char* clock_name(ClockMode clock);
+
+struct ServiceConfig {
+  std::uint32_t domain_id = 0;  // DDS domain; 0..232 with the default port mapping
+  std::string qos_file;         // Fast DDS profiles XML; "" = the embedded skylink_qos.xml
+  std::string partition;        // DDS partition; "" = the default partition
+  ClockMode clock = ClockMode::lockstep;
+  double time_scale = 1.0;           // realtime: wall seconds per simulated second
+  double command_deadline_s = 10.0;  // a live UAV with no valid command this long expires
+  double done_linger_s = 5.0;        // finished UAVs keep their instances this long
+  int worker_threads = 0;            // segment workers; 0 = one per core
+  int max_uavs = 10'000;             // live UAVs (registered or flying) at most
+  double summary_period_s = 5.0;     // periodic summary line; 0 = none
+};
+
+// Ranges (also in deploy/config/netsvc.yaml).
+inline constexpr std::uint32_t kMaxDomainId = 232;  // RTPS 2.2 Section 9.6.1.1 port mapping
+inline constexpr double kMaxTimeScale = 1e6;
+inline constexpr double kMaxDuration_s = 86'400.0;
+inline constexpr int kMaxWorkerThreads = 1024;
+inline constexpr int kMaxUavs = 1'000'000;
+
+// Every field against its range; all errors at once. Field names are "service.<key>".
+FieldErrors validate_service_config(const ServiceConfig& config);
+
+struct ServiceConfigLoad {
+  ServiceConfig config;  // meaningful when errors is empty
+  FieldErrors errors;
+};
+
+// Reads a YAML document with one top-level map `service:`; keys missing keep their defaults.
+// Unknown keys (top level or inside service) and values of the wrong type are errors.
+// Ranges are validate_service_config's job.
+ServiceConfigLoad parse_service_config_text(const std::string& yaml_text,
+                                            const ServiceConfig& defaults = {});
+ServiceConfigLoad load_service_config_file(const std::string& path,
+                                           const ServiceConfig& defaults = {});
+
+// worker_threads with 0 resolved to the number of cores (at least 1).
+int effective_worker_threads(const ServiceConfig& config);
+
+// The effective service section as YAML, every key written, for the start-up log.
+std::string service_config_to_yaml(const ServiceConfig& config);
+
+// Everything skylink-netsvc runs with.
+struct NetsvcConfig {
+  Scenario scenario;  // the network, link and power models; missions come from registrations
+  ServiceConfig service;
+};
+
+}  // namespace skylink::netsvc

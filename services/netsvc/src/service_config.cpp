@@ -1,0 +1,224 @@
+#include "skylink/netsvc/service_config.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+namespace skylink::netsvc {
+
+namespace {
+
+constexpr const char* kSection = "service";
+const std::vector<std::string> kKeys{
+    "domain_id",          "qos_file",      "partition",      "clock",    "time_scale",
+    "command_deadline_s", "done_linger_s", "worker_threads", "max_uavs", "summary_period_s"};
+
+std::string field(const std::string& key) {
+  return std::string(kSection) + "." + key;
+}
+
+std::string joined_keys() {
+  std::string text;
+  for (const std::string& key : kKeys) text += (text.empty() ? "" : ", ") + key;
+  return text;
+}
+
+std::string scalar_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  std::ostringstream out;
+  out << YAML::Dump(node);
+  return out.str();
+}
+
+// Reads one scalar of type T; an error names the key, the text and `expected`.
+template <class T>
+bool read_scalar(const YAML::Node& node, const std::string& key, const std::string& expected,
+                 T& out, FieldErrors& errors) {
+  if (!node.IsScalar()) {
+    errors.push_back({field(key), scalar_text(node), expected});
+    return false;
+  }
+  try {
+    out = node.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    errors.push_back({field(key), node.Scalar(), expected});
+    return false;
+  }
+}
+
+template <class Int>
+void read_integer(const YAML::Node& node, const std::string& key, long long lo, long long hi,
+                  Int& out, FieldErrors& errors) {
+  const std::string allowed = fmt::format("an integer in [{}, {}]", lo, hi);
+  long long value = 0;
+  if (!read_scalar(node, key, allowed, value, errors)) return;
+  if (value < lo || value > hi) {
+    errors.push_back({field(key), node.Scalar(), allowed});
+    return;
+  }
+  out = static_cast<Int>(value);
+}
+
+void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
+              FieldErrors& errors) {
+  if (key == "domain_id") {
+    read_integer(node, key, 0, kMaxDomainId, c.domain_id, errors);
+  } else if (key == "qos_file") {
+    if (node.IsNull()) {
+      c.qos_file.clear();
+    } else {
+      read_scalar(node, key, "a file path, or \"\" for the embedded profiles", c.qos_file, errors);
+    }
+  } else if (key == "partition") {
+    if (node.IsNull()) {
+      c.partition.clear();
+    } else {
+      read_scalar(node, key, "a partition name, or \"\" for the default", c.partition, errors);
+    }
+  } else if (key == "clock") {
+    std::string text;
+    if (!read_scalar(node, key, "lockstep or realtime", text, errors)) return;
+    if (text == "lockstep") {
+      c.clock = ClockMode::lockstep;
+    } else if (text == "realtime") {
+      c.clock = ClockMode::realtime;
+    } else {
+      errors.push_back({field(key), text, "lockstep or realtime"});
+    }
+  } else if (key == "time_scale") {
+    read_scalar(node, key, "a number", c.time_scale, errors);
+  } else if (key == "command_deadline_s") {
+    read_scalar(node, key, "a number of seconds", c.command_deadline_s, errors);
+  } else if (key == "done_linger_s") {
+    read_scalar(node, key, "a number of seconds", c.done_linger_s, errors);
+  } else if (key == "worker_threads") {
+    read_integer(node, key, 0, kMaxWorkerThreads, c.worker_threads, errors);
+  } else if (key == "max_uavs") {
+    read_integer(node, key, 1, kMaxUavs, c.max_uavs, errors);
+  } else if (key == "summary_period_s") {
+    read_scalar(node, key, "a number of seconds", c.summary_period_s, errors);
+  } else {
+    errors.push_back({field(key), "(unknown key)", "one of " + joined_keys()});
+  }
+}
+
+// lo < value <= hi (open_lo) or lo <= value <= hi, and finite.
+void check_range(const std::string& key, double value, double lo, double hi, bool open_lo,
+                 FieldErrors& errors) {
+  const bool ok = std::isfinite(value) && (open_lo ? value > lo : value >= lo) && value <= hi;
+  if (!ok) {
+    errors.push_back({field(key), fmt::format("{}", value),
+                      fmt::format("{}{}, {}]", open_lo ? "(" : "[", lo, hi)});
+  }
+}
+
+}  // namespace
+
+const char* clock_name(ClockMode clock) {
+  return clock == ClockMode::lockstep ? "lockstep" : "realtime";
+}
+
+FieldErrors validate_service_config(const ServiceConfig& c) {
+  FieldErrors errors;
+  if (c.domain_id > kMaxDomainId) {
+    errors.push_back({field("domain_id"), std::to_string(c.domain_id),
+                      fmt::format("[0, {}] (default RTPS port mapping)", kMaxDomainId)});
+  }
+  if (!c.qos_file.empty() && !std::ifstream(c.qos_file).good()) {
+    errors.push_back({field("qos_file"), c.qos_file, "a readable Fast DDS profiles file, or \"\""});
+  }
+  check_range("time_scale", c.time_scale, 0.0, kMaxTimeScale, true, errors);
+  check_range("command_deadline_s", c.command_deadline_s, 0.0, kMaxDuration_s, true, errors);
+  check_range("done_linger_s", c.done_linger_s, 0.0, kMaxDuration_s, false, errors);
+  if (c.worker_threads < 0 || c.worker_threads > kMaxWorkerThreads) {
+    errors.push_back({field("worker_threads"), std::to_string(c.worker_threads),
+                      fmt::format("[0, {}] (0 = one per core)", kMaxWorkerThreads)});
+  }
+  if (c.max_uavs < 1 || c.max_uavs > kMaxUavs) {
+    errors.push_back(
+        {field("max_uavs"), std::to_string(c.max_uavs), fmt::format("[1, {}]", kMaxUavs)});
+  }
+  check_range("summary_period_s", c.summary_period_s, 0.0, kMaxDuration_s, false, errors);
+  return errors;
+}
+
+ServiceConfigLoad parse_service_config_text(const std::string& yaml_text,
+                                            const ServiceConfig& defaults) {
+  ServiceConfigLoad load;
+  load.config = defaults;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    load.errors.push_back({"service config", "unparsable YAML", e.what()});
+    return load;
+  }
+  if (root.IsNull()) return load;
+  if (!root.IsMap()) {
+    load.errors.push_back({"service config", scalar_text(root), "a map with one key: service"});
+    return load;
+  }
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (key != kSection) {
+      load.errors.push_back({key, "(unknown key)", "service (the only top-level key)"});
+      continue;
+    }
+    const YAML::Node& section = entry.second;
+    if (section.IsNull()) continue;
+    if (!section.IsMap()) {
+      load.errors.push_back({kSection, scalar_text(section), "a map of service keys"});
+      continue;
+    }
+    for (const auto& item : section) {
+      read_key(item.first.as<std::string>(), item.second, load.config, load.errors);
+    }
+  }
+  return load;
+}
+
+ServiceConfigLoad load_service_config_file(const std::string& path, const ServiceConfig& defaults) {
+  std::ifstream in(path);
+  if (!in) {
+    ServiceConfigLoad load;
+    load.config = defaults;
+    load.errors.push_back({"--service-config", path, "a readable YAML file"});
+    return load;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_service_config_text(text.str(), defaults);
+}
+
+int effective_worker_threads(const ServiceConfig& config) {
+  if (config.worker_threads > 0) return config.worker_threads;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::string service_config_to_yaml(const ServiceConfig& c) {
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << kSection << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "domain_id" << YAML::Value << c.domain_id;
+  out << YAML::Key << "qos_file" << YAML::Value << YAML::DoubleQuoted << c.qos_file;
+  out << YAML::Key << "partition" << YAML::Value << YAML::DoubleQuoted << c.partition;
+  out << YAML::Key << "clock" << YAML::Value << clock_name(c.clock);
+  out << YAML::Key << "time_scale" << YAML::Value << fmt::format("{}", c.time_scale);
+  out << YAML::Key << "command_deadline_s" << YAML::Value
+      << fmt::format("{}", c.command_deadline_s);
+  out << YAML::Key << "done_linger_s" << YAML::Value << fmt::format("{}", c.done_linger_s);
+  out << YAML::Key << "worker_threads" << YAML::Value << c.worker_threads;
+  out << YAML::Key << "max_uavs" << YAML::Value << c.max_uavs;
+  out << YAML::Key << "summary_period_s" << YAML::Value << fmt::format("{}", c.summary_period_s);
+  out << YAML::EndMap << YAML::EndMap;
+  return out.c_str();
+}
+
+}  // namespace skylink::netsvc

@@ -1,0 +1,122 @@
+// The service's lifecycle: states and their order, a bad configuration, deactivation that
+// disposes everything, and a restart on the same domain that serves a live agent again from
+// its TRANSIENT_LOCAL registration: the UAV's mission restarts at segment 0.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "mission_reference.hpp"
+#include "service_fixture.hpp"
+#include "test_agent.hpp"
+
+namespace skylink::netsvc::testing {
+namespace {
+
+TEST(NetsvcLifecycle, StatesInOrder) {
+  NetworkService service(test_config());
+  EXPECT_EQ(service.lifecycle(), Lifecycle::unconfigured);
+  EXPECT_THROW(service.activate(), std::logic_error);
+  EXPECT_THROW(service.deactivate(), std::logic_error);
+  service.configure();
+  EXPECT_EQ(service.lifecycle(), Lifecycle::inactive);
+  EXPECT_THROW(service.configure(), std::logic_error);
+  EXPECT_THROW(service.stop_accepting(), std::logic_error);
+  service.activate();
+  EXPECT_EQ(service.lifecycle(), Lifecycle::active);
+  EXPECT_THROW(service.activate(), std::logic_error);
+  service.deactivate();
+  EXPECT_EQ(service.lifecycle(), Lifecycle::inactive);
+  service.activate();
+  EXPECT_EQ(service.lifecycle(), Lifecycle::active);
+  service.shutdown();  // deactivates first
+  EXPECT_EQ(service.lifecycle(), Lifecycle::finalized);
+  service.shutdown();  // idempotent
+  EXPECT_THROW(service.configure(), std::logic_error);
+}
+
+TEST(NetsvcLifecycle, BadConfigurationIsRefusedAtConfigure) {
+  NetsvcConfig config = test_config();
+  config.service.max_uavs = 0;
+  config.scenario.uav.altitude_m = 400.0;
+  NetworkService service(config);
+  try {
+    service.configure();
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string text = e.what();
+    EXPECT_NE(text.find("service.max_uavs"), std::string::npos) << text;
+    EXPECT_NE(text.find("uav.altitude_m"), std::string::npos) << text;
+  }
+  EXPECT_EQ(service.lifecycle(), Lifecycle::unconfigured);
+}
+
+TEST(NetsvcLifecycle, DeactivateDisposesAndReactivateServesAgain) {
+  const Scenario scenario = small_scenario();
+  NetworkService service(test_config(scenario));
+  service.configure();
+  service.activate();
+  TestAgent agent("agent");
+  ASSERT_TRUE(agent.wait_matched());
+  PilotSpec spec{scenario};
+  spec.hold_before = 3;
+  agent.fly(registration_for(scenario, 1, 8), spec);
+  ASSERT_TRUE(agent.wait_held(1, kWait));
+  service.deactivate();
+  EXPECT_TRUE(agent.wait_status_disposed(1, kWait));
+  EXPECT_EQ(service.uav_state(1), std::nullopt);
+
+  // New readers: the agent's registration is delivered again (TRANSIENT_LOCAL).
+  service.activate();
+  ASSERT_TRUE(agent.wait_done(1, kWait));
+  const auto flights = agent.flights(1);
+  ASSERT_EQ(flights.size(), 2u);
+  EXPECT_EQ(flights[0].kpis.size(), 3u);
+  EXPECT_EQ(flights[1].kpis.size(), 6u);
+}
+
+TEST(NetsvcLifecycle, RestartedServiceServesTheLiveAgentFromSegmentZero) {
+  const Scenario scenario = small_scenario();
+  const NetsvcConfig config = test_config(scenario);
+  TestAgent agent("agent");
+  PilotSpec spec{scenario};
+  spec.hold_before = 2;
+  const PolicySpec ucb = spec.policy;
+
+  auto first = start_service(config);
+  ASSERT_TRUE(agent.wait_matched());
+  agent.fly(registration_for(scenario, 3, 9), spec);
+  ASSERT_TRUE(agent.wait_held(3, kWait));
+  const dds::WriterGuid first_guid = first->participant_guid();
+  first->deactivate();
+  first->shutdown();
+  first.reset();
+  EXPECT_TRUE(agent.wait_status_disposed(3, kWait));
+
+  // A new service on the same domain: nothing is written again, the durable registration
+  // reaches it, and it answers.
+  auto second = start_service(config);
+  ASSERT_TRUE(agent.wait_done(3, kWait));
+  const auto accepted = agent.wait_status(3, [&](const StatusEvent& e) {
+    return e.valid && e.status.accepted() &&
+           dds::same_participant(e.writer, second->participant_guid());
+  });
+  ASSERT_TRUE(accepted.has_value());
+  EXPECT_FALSE(dds::same_participant(first_guid, second->participant_guid()));
+  const ServiceStats stats = second->stats();
+  EXPECT_EQ(stats.registrations_received, 1u);
+  EXPECT_EQ(stats.registrations_accepted, 1u);
+
+  // The UAV's mission started over at segment 0, and it is exactly the offline mission.
+  const auto flights = agent.flights(3);
+  ASSERT_EQ(flights.size(), 2u);
+  ASSERT_EQ(flights[0].kpis.size(), 2u);
+  ASSERT_TRUE(flights[1].done);
+  const ReferenceRun reference = reference_run(scenario, 3, 9, ucb);
+  ASSERT_EQ(flights[1].kpis.size(), reference.kpis.size());
+  for (std::size_t k = 0; k < reference.kpis.size(); ++k) {
+    expect_same_kpi(flights[1].kpis[k], reference.kpis[k]);
+  }
+}
+
+}  // namespace
+}  // namespace skylink::netsvc::testing

@@ -1,0 +1,217 @@
+// The service section: YAML reading (unknown keys, types), ranges, the example file, the
+// effective-config round trip and the command line over the file.
+#include "skylink/netsvc/service_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "skylink/netsvc/command_line.hpp"
+
+namespace skylink::netsvc {
+namespace {
+
+bool has_field(const FieldErrors& errors, const std::string& field) {
+  return std::any_of(errors.begin(), errors.end(),
+                     [&](const FieldError& e) { return e.field == field; });
+}
+
+const FieldError* find_field(const FieldErrors& errors, const std::string& field) {
+  const auto it = std::find_if(errors.begin(), errors.end(),
+                               [&](const FieldError& e) { return e.field == field; });
+  return it == errors.end() ? nullptr : &*it;
+}
+
+TEST(ServiceConfig, DefaultsAreValid) {
+  const ServiceConfig c;
+  EXPECT_TRUE(validate_service_config(c).empty());
+  EXPECT_EQ(c.domain_id, 0u);
+  EXPECT_EQ(c.clock, ClockMode::lockstep);
+  EXPECT_EQ(c.command_deadline_s, 10.0);
+  EXPECT_EQ(c.done_linger_s, 5.0);
+  EXPECT_EQ(c.max_uavs, 10'000);
+  EXPECT_EQ(c.summary_period_s, 5.0);
+  EXPECT_GE(effective_worker_threads(c), 1);
+}
+
+TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
+  const ServiceConfigLoad load =
+      load_service_config_file(std::string(SKYLINK_SOURCE_DIR) + "/deploy/config/netsvc.yaml");
+  ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
+  const ServiceConfig d;
+  const ServiceConfig& c = load.config;
+  EXPECT_EQ(c.domain_id, d.domain_id);
+  EXPECT_EQ(c.qos_file, d.qos_file);
+  EXPECT_EQ(c.partition, d.partition);
+  EXPECT_EQ(c.clock, d.clock);
+  EXPECT_EQ(c.time_scale, d.time_scale);
+  EXPECT_EQ(c.command_deadline_s, d.command_deadline_s);
+  EXPECT_EQ(c.done_linger_s, d.done_linger_s);
+  EXPECT_EQ(c.worker_threads, d.worker_threads);
+  EXPECT_EQ(c.max_uavs, d.max_uavs);
+  EXPECT_EQ(c.summary_period_s, d.summary_period_s);
+  EXPECT_TRUE(validate_service_config(c).empty());
+}
+
+TEST(ServiceConfig, ReadsEveryKey) {
+  const ServiceConfigLoad load = parse_service_config_text(R"(
+service:
+  domain_id: 17
+  qos_file: ""
+  partition: fleet_a
+  clock: realtime
+  time_scale: 0.25
+  command_deadline_s: 2.5
+  done_linger_s: 0
+  worker_threads: 3
+  max_uavs: 500
+  summary_period_s: 1.5
+)");
+  ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
+  const ServiceConfig& c = load.config;
+  EXPECT_EQ(c.domain_id, 17u);
+  EXPECT_EQ(c.partition, "fleet_a");
+  EXPECT_EQ(c.clock, ClockMode::realtime);
+  EXPECT_EQ(c.time_scale, 0.25);
+  EXPECT_EQ(c.command_deadline_s, 2.5);
+  EXPECT_EQ(c.done_linger_s, 0.0);
+  EXPECT_EQ(c.worker_threads, 3);
+  EXPECT_EQ(c.max_uavs, 500);
+  EXPECT_EQ(c.summary_period_s, 1.5);
+  EXPECT_EQ(effective_worker_threads(c), 3);
+}
+
+TEST(ServiceConfig, UnknownKeysAreErrors) {
+  const ServiceConfigLoad load = parse_service_config_text(R"(
+service:
+  workers: 3
+network:
+  isd_m: 500
+)");
+  const FieldError* inner = find_field(load.errors, "service.workers");
+  ASSERT_NE(inner, nullptr) << format_errors(load.errors);
+  EXPECT_NE(inner->allowed.find("worker_threads"), std::string::npos);  // names the real keys
+  EXPECT_TRUE(has_field(load.errors, "network"));
+}
+
+TEST(ServiceConfig, WrongTypesNameTheField) {
+  const ServiceConfigLoad load = parse_service_config_text(R"(
+service:
+  domain_id: -1
+  clock: fast
+  time_scale: quick
+  max_uavs: 2.5
+  worker_threads: [1, 2]
+)");
+  EXPECT_TRUE(has_field(load.errors, "service.domain_id"));
+  EXPECT_TRUE(has_field(load.errors, "service.clock"));
+  EXPECT_TRUE(has_field(load.errors, "service.time_scale"));
+  EXPECT_TRUE(has_field(load.errors, "service.max_uavs"));
+  EXPECT_TRUE(has_field(load.errors, "service.worker_threads"));
+  const FieldError* clock = find_field(load.errors, "service.clock");
+  ASSERT_NE(clock, nullptr);
+  EXPECT_EQ(clock->value, "fast");
+  EXPECT_EQ(clock->allowed, "lockstep or realtime");
+}
+
+TEST(ServiceConfig, RangesAreCheckedWithValueAndAllowedRange) {
+  ServiceConfig c;
+  c.domain_id = 233;
+  c.qos_file = "no/such/profiles.xml";
+  c.time_scale = 0.0;
+  c.command_deadline_s = std::numeric_limits<double>::quiet_NaN();
+  c.done_linger_s = -1.0;
+  c.worker_threads = 2000;
+  c.max_uavs = 0;
+  c.summary_period_s = std::numeric_limits<double>::infinity();
+  const FieldErrors errors = validate_service_config(c);
+  EXPECT_EQ(errors.size(), 8u) << format_errors(errors);
+  const FieldError* domain = find_field(errors, "service.domain_id");
+  ASSERT_NE(domain, nullptr);
+  EXPECT_EQ(domain->value, "233");
+  EXPECT_NE(domain->allowed.find("[0, 232]"), std::string::npos);
+  const FieldError* scale = find_field(errors, "service.time_scale");
+  ASSERT_NE(scale, nullptr);
+  EXPECT_EQ(scale->value, "0");
+  EXPECT_EQ(scale->allowed, "(0, 1000000]");
+  for (const char* field :
+       {"service.qos_file", "service.command_deadline_s", "service.done_linger_s",
+        "service.worker_threads", "service.max_uavs", "service.summary_period_s"}) {
+    EXPECT_TRUE(has_field(errors, field)) << field;
+  }
+}
+
+TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
+  ServiceConfig c;
+  c.domain_id = 42;
+  c.partition = "p q";
+  c.clock = ClockMode::realtime;
+  c.time_scale = 0.1;  // not exact in binary: the YAML must keep every digit
+  c.command_deadline_s = 1.0 / 3.0;
+  c.done_linger_s = 0.0;
+  c.worker_threads = 7;
+  c.max_uavs = 123;
+  c.summary_period_s = 0.0;
+  const ServiceConfigLoad load = parse_service_config_text(service_config_to_yaml(c));
+  ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
+  EXPECT_EQ(load.config.domain_id, c.domain_id);
+  EXPECT_EQ(load.config.partition, c.partition);
+  EXPECT_EQ(load.config.clock, c.clock);
+  EXPECT_EQ(load.config.time_scale, c.time_scale);
+  EXPECT_EQ(load.config.command_deadline_s, c.command_deadline_s);
+  EXPECT_EQ(load.config.worker_threads, c.worker_threads);
+  EXPECT_EQ(load.config.max_uavs, c.max_uavs);
+}
+
+CommandLine parse(std::vector<std::string> args) {
+  CLI::App app;
+  CommandLine command_line;
+  add_command_line(app, command_line);
+  args.insert(args.begin(), "skylink-netsvc");
+  std::vector<char*> argv;
+  for (std::string& arg : args) argv.push_back(arg.data());
+  app.parse(static_cast<int>(argv.size()), argv.data());
+  return command_line;
+}
+
+TEST(CommandLine, FlagsOverrideTheServiceFile) {
+  const std::string file = std::string(SKYLINK_SOURCE_DIR) + "/deploy/config/netsvc.yaml";
+  const NetsvcConfig config =
+      resolve_config(parse({"--service-config", file, "--domain", "9", "--clock", "realtime",
+                            "--time-scale", "0.5", "--max-uavs", "100", "--workers", "1"}));
+  EXPECT_EQ(config.service.domain_id, 9u);
+  EXPECT_EQ(config.service.clock, ClockMode::realtime);
+  EXPECT_EQ(config.service.time_scale, 0.5);
+  EXPECT_EQ(config.service.max_uavs, 100);
+  EXPECT_EQ(config.service.worker_threads, 1);
+  EXPECT_EQ(config.service.command_deadline_s, 10.0);  // from the file
+  // No --config: the embedded paper scenario (paper Table I: ISD 1000 m, 150 m altitude).
+  EXPECT_EQ(config.scenario.network.isd_m, 1000.0);
+  EXPECT_EQ(config.scenario.uav.altitude_m, 150.0);
+}
+
+TEST(CommandLine, BadValuesAreReportedTogether) {
+  try {
+    resolve_config(parse({"--clock", "sometimes", "--command-deadline", "-3", "--max-uavs", "0"}));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has_field(e.errors(), "--clock"));
+    EXPECT_TRUE(has_field(e.errors(), "service.command_deadline_s"));
+    EXPECT_TRUE(has_field(e.errors(), "service.max_uavs"));
+  }
+}
+
+TEST(CommandLine, MissingFilesAreErrors) {
+  try {
+    resolve_config(parse({"--config", "no/such/scenario.yaml", "--service-config", "nope.yaml"}));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has_field(e.errors(), "--service-config"));
+    EXPECT_GE(e.errors().size(), 2u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace skylink::netsvc
