@@ -1,0 +1,73 @@
+// skylink-fleet-report: a learner fleet against a benchmark fleet, both written by
+// skylink-agent on the same seeds: mean T_tr, P, T_D and HO rate of each, f, and a bar chart.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+
+#include "skylink/agent/fleet_report.hpp"
+#include "skylink/client/output_files.hpp"
+#include "skylink/client/scenario_arg.hpp"
+#include "skylink/common/field_error.hpp"
+
+namespace {
+
+// --weights, else --config's learning.objective_weights, else the learner's scenario.yaml
+// (skylink-agent writes it), else the paper scenario's.
+std::array<double, 4> weights_of(const std::string& weights, const std::string& config,
+                                 const std::string& learner_dir) {
+  if (!weights.empty()) return skylink::agent::parse_weights(weights, "--weights");
+  std::string path = config;
+  if (path.empty() && std::filesystem::exists(learner_dir + "/scenario.yaml")) {
+    path = learner_dir + "/scenario.yaml";
+  }
+  return skylink::client::load_scenario_arg(path).learning.objective_weights;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("fleet-report");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%^%l%$] %v");
+
+  CLI::App app{"skylink-fleet-report: a learner fleet against a benchmark fleet on the same seeds"};
+  std::string learner, benchmark, weights, config, out;
+  bool plot = true;
+  app.add_option("--learner", learner, "skylink-agent --out folder of the learner")->required();
+  app.add_option("--benchmark", benchmark, "skylink-agent --out folder of the benchmark")
+      ->required();
+  app.add_option(
+      "--weights", weights,
+      "a1,a2,a3,a4 of f for T_tr, P, T_D, HO rate (default: learning.objective_weights)");
+  app.add_option("--config", config, "Scenario YAML for the default weights");
+  app.add_option("--out", out, "Output folder")->required();
+  app.add_flag("!--no-plot", plot, "Skip fleet_report.png");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const std::array<double, 4> w = weights_of(weights, config, learner);
+    const auto comparison = skylink::agent::compare_fleets(
+        skylink::agent::read_fleet_runs(learner), skylink::agent::read_fleet_runs(benchmark), w);
+    std::printf("%s\n", skylink::agent::format_comparison(comparison).c_str());
+    skylink::client::ensure_directory(out);
+    skylink::agent::write_comparison_csv(out + "/fleet_report.csv", comparison);
+    skylink::client::write_json_file(out + "/fleet_report.json",
+                                     skylink::agent::comparison_json(comparison));
+    if (plot && !skylink::agent::plot_comparison(comparison, out)) {
+      spdlog::error("fleet-report: fleet_report.png failed (see above); CSV and JSON are written");
+      return 1;
+    }
+    spdlog::info("fleet-report: wrote {}/fleet_report.{{csv,json{}}}", out, plot ? ",png" : "");
+    return 0;
+  } catch (const skylink::InputError& e) {
+    spdlog::error("fleet-report: {} bad input field(s):", e.errors().size());
+    for (const auto& error : e.errors()) spdlog::error("  {}", error.to_string());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("fleet-report: {}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,98 @@
+// The DDS host of one agent process: one participant, one content-filtered reader on
+// link_kpi and one on registration_status for all of the process's UAVs (option B of
+// docs/dds.md), dispatching each sample by uav_id to that UAV's UavAgent, one registration
+// writer and one speed-command writer. Commands are written from the KPI listener, so a
+// lock-step round trip never waits for another thread.
+//
+//   FleetAgent fleet(profile, config);  // entities created, nothing written
+//   fleet.start();                      // every UAV's Registration
+//   FleetOutcome outcome = fleet.run(progress);  // until all are done/failed, or stop()
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "skylink/agent/agent_profile.hpp"
+#include "skylink/agent/uav_agent.hpp"
+#include "skylink/dds/participant.hpp"
+
+namespace skylink::agent {
+
+struct FleetConfig {
+  std::vector<std::uint32_t> uav_ids;  // ascending, non-empty (parse_uav_ids)
+  std::uint64_t seed_base = 1;         // rd_seed_for(uav, uav_ids.front(), seed_base)
+  dds::ParticipantConfig participant;
+  // A UAV that hears nothing from the service for this long (no status after its
+  // registration, no KPI after a command) is given up: FailureKind::timed_out.
+  double timeout_s = 60.0;
+};
+
+struct FleetProgress {
+  std::size_t uavs = 0, waiting = 0, registered = 0, flying = 0, done = 0, failed = 0;
+  std::size_t segments_done = 0;     // KPIs taken by the learners, all UAVs
+  std::size_t segments_planned = 0;  // uavs * segments
+};
+
+// Sample counts of the readers, for tests and logs.
+struct FleetCounters {
+  std::uint64_t kpi_samples = 0;     // valid LinkKpi samples delivered to the reader
+  std::uint64_t kpi_foreign = 0;     // ... for a uav_id this process does not host
+  std::uint64_t kpi_ignored = 0;     // duplicates and KPIs of another flight
+  std::uint64_t status_samples = 0;  // valid RegistrationStatus samples
+  std::uint64_t status_foreign = 0;
+  std::uint64_t status_stale = 0;       // written before this process registered the UAV
+  std::uint64_t commands = 0;           // SpeedCommands written
+  std::uint64_t commands_deferred = 0;  // first commands held until the service's reader matched
+};
+
+struct UavResult {
+  std::uint32_t uav_id = 0;
+  std::uint64_t rd_seed = 0;
+  UavState state = UavState::waiting;
+  Failure failure;
+  MissionRun run;
+  std::size_t segments_planned = 0;
+  double flight_wall_s = 0.0;
+};
+
+struct FleetOutcome {
+  bool interrupted = false;
+  int signal = 0;                                      // the signal given to stop(), 0 if none
+  std::vector<std::uint32_t> done, failed, timed_out;  // timed_out is a subset of failed
+};
+
+class FleetAgent {
+ public:
+  // Creates the participant and its entities; throws std::runtime_error on a DDS failure and
+  // InputError if a UAV's registration cannot be represented. `profile` must outlive this.
+  FleetAgent(const AgentProfile& profile, FleetConfig config);
+  ~FleetAgent();
+  FleetAgent(const FleetAgent&) = delete;
+  FleetAgent& operator=(const FleetAgent&) = delete;
+
+  // Writes every UAV's Registration (protocol step 1). Once.
+  void start();
+
+  // Blocks until every UAV is done or failed, or stop() is called (the unfinished UAVs then
+  // end as interrupted). Checks the timeout and calls progress every progress_period.
+  FleetOutcome run(const std::function<void(const FleetProgress&)>& progress = {},
+                   std::chrono::milliseconds progress_period = std::chrono::milliseconds(250));
+
+  // Thread-safe; wakes run(). `signal` is reported in FleetOutcome.
+  void stop(int signal = 0);
+
+  FleetProgress progress() const;
+  FleetCounters counters() const;
+  std::vector<UavResult> results() const;  // in uav_id order
+  const FleetConfig& config() const;
+  dds::Participant& participant();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skylink::agent

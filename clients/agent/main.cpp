@@ -1,0 +1,68 @@
+// skylink-agent: one process flying one or many UAVs against skylink-netsvc over DDS.
+// SIGINT/SIGTERM stop it cleanly: what is finished is written, the exit code is 128 + signal.
+#include <pthread.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
+#include "skylink/agent/agent_app.hpp"
+
+namespace {
+
+std::mutex g_fleet_mutex;  // guards g_fleet: stop() never races the fleet's destruction
+skylink::agent::FleetAgent* g_fleet = nullptr;
+std::atomic<int> g_signal{0};
+
+// SIGINT and SIGTERM are blocked in every thread and taken here with sigwait, so stop() runs
+// in a normal thread, not in a signal handler. A second signal ends the process at once.
+void wait_for_signals(sigset_t set) {
+  int sig = 0;
+  if (sigwait(&set, &sig) != 0) return;
+  {
+    const std::lock_guard lock(g_fleet_mutex);
+    g_signal = sig;
+    if (g_fleet != nullptr) g_fleet->stop(sig);
+  }
+  if (sigwait(&set, &sig) == 0) std::_Exit(128 + sig);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);  // before any thread exists, so all inherit it
+  std::thread(wait_for_signals, set).detach();
+
+  auto logger = spdlog::stderr_color_mt("agent");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%^%l%$] %v");
+
+  CLI::App app{"skylink-agent: UAV agents that learn their speed from skylink-netsvc's KPIs"};
+  app.set_version_flag("--version", "skylink-agent 0.1.0");
+  skylink::agent::AgentArgs args;
+  skylink::agent::add_agent_options(app, args);
+  bool quiet = false, verbose = false;
+  app.add_flag("-q,--quiet", quiet, "Log warnings and errors only");
+  app.add_flag("-v,--verbose", verbose, "Log every UAV's events (debug)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : skylink::agent::kExitBadInput;
+  }
+  if (quiet) spdlog::set_level(spdlog::level::warn);
+  if (verbose) spdlog::set_level(spdlog::level::debug);
+
+  return skylink::agent::run_agent(args, [](skylink::agent::FleetAgent* fleet) {
+    const std::lock_guard lock(g_fleet_mutex);
+    g_fleet = fleet;
+    if (fleet != nullptr && g_signal != 0) fleet->stop(g_signal);  // a signal came first
+  });
+}

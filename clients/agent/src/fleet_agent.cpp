@@ -1,0 +1,160 @@
+#include "skylink/agent/fleet_agent.hpp"
+
+#include "fleet_agent_impl.hpp"
+#include "skylink/agent/agent_logger.hpp"
+#include "skylink/agent/dds_translation.hpp"
+#include "skylink/agent/uav_ids.hpp"
+#include "skylink/dds/return_code.hpp"
+
+namespace skylink::agent {
+
+// --- FleetAgent ---------------------------------------------------------------------------
+
+FleetAgent::FleetAgent(const AgentProfile& profile, FleetConfig config)
+    : impl_(std::make_unique<Impl>(profile, std::move(config))) {}
+
+FleetAgent::~FleetAgent() = default;
+
+void FleetAgent::start() {
+  Impl& m = *impl_;
+  if (m.started) throw std::logic_error("FleetAgent::start: already started");
+  m.started = true;
+  for (const auto& slot : m.slots) {
+    msg::Registration registration =
+        make_registration(m.profile, slot->agent.uav_id(), slot->agent.rd_seed());
+    {
+      const std::lock_guard lock(slot->mutex);
+      slot->registered_at_s = now_source_s();
+      slot->last_heard = Clock::now();
+    }
+    // Without the lock: the answer may come back in this very thread (see Pending).
+    const ReturnCode rc = m.registration_writer->write(&registration, fdds::HANDLE_NIL);
+    if (rc != ReturnCode::RETCODE_OK) {
+      m.with_slot(*slot, [&](Impl::Pending&) {
+        slot->agent.fail(FailureKind::internal,
+                         std::string("writing the Registration: ") + dds::return_code_name(rc));
+      });
+    }
+  }
+  agent_logger()->info("uavs={} policy={} seeds={}..{}: registered, waiting for the service",
+                       format_uav_ids(m.config.uav_ids), m.profile.policy.text,
+                       m.slots.front()->agent.rd_seed(), m.slots.back()->agent.rd_seed());
+}
+
+FleetOutcome FleetAgent::run(const std::function<void(const FleetProgress&)>& progress,
+                             std::chrono::milliseconds progress_period) {
+  Impl& m = *impl_;
+  if (!m.started) throw std::logic_error("FleetAgent::run: start() first");
+  // Timeouts are checked a few times per timeout, at most every 250 ms.
+  const auto check_period = std::min<Clock::duration>(
+      std::chrono::milliseconds(250),
+      std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(std::max(m.config.timeout_s / 8.0, 0.001))));
+  auto next_progress = Clock::now();
+  while (!m.stop_requested && m.terminal < m.slots.size()) {
+    std::uint64_t seen;
+    {
+      const std::lock_guard lock(m.wake_mutex);
+      seen = m.wake_epoch;
+    }
+    m.flush_deferred();
+    m.check_timeouts();
+    const auto now = Clock::now();
+    if (progress && now >= next_progress) {
+      progress(this->progress());
+      next_progress = now + progress_period;
+    }
+    auto until = now + check_period;
+    if (progress) until = std::min(until, next_progress);
+    std::unique_lock lock(m.wake_mutex);
+    m.wake.wait_until(lock, until, [&] {
+      return m.wake_epoch != seen || m.stop_requested || m.terminal >= m.slots.size();
+    });
+  }
+
+  FleetOutcome outcome;
+  if (m.stop_requested) {
+    m.stopping = true;
+    outcome.interrupted = true;
+    outcome.signal = m.stop_signal;
+    for (const auto& slot : m.slots) {
+      m.with_slot(*slot, [&](Impl::Pending&) {
+        slot->agent.fail(FailureKind::interrupted,
+                         "stopped (signal " + std::to_string(outcome.signal) + ")");
+      });
+    }
+  }
+  if (progress) progress(this->progress());
+  for (const auto& slot : m.slots) {
+    const std::lock_guard lock(slot->mutex);
+    const std::uint32_t id = slot->agent.uav_id();
+    if (slot->agent.state() == UavState::done) {
+      outcome.done.push_back(id);
+    } else {
+      outcome.failed.push_back(id);
+      if (slot->agent.failure().kind == FailureKind::timed_out) outcome.timed_out.push_back(id);
+    }
+  }
+  return outcome;
+}
+
+void FleetAgent::stop(int signal) {
+  impl_->stop_signal = signal;
+  impl_->stop_requested = true;
+  impl_->notify();
+}
+
+FleetProgress FleetAgent::progress() const {
+  FleetProgress p;
+  p.uavs = impl_->slots.size();
+  for (const auto& slot : impl_->slots) {
+    const std::lock_guard lock(slot->mutex);
+    switch (slot->agent.state()) {
+      case UavState::waiting:
+        ++p.waiting;
+        break;
+      case UavState::registered:
+        ++p.registered;
+        break;
+      case UavState::flying:
+        ++p.flying;
+        break;
+      case UavState::done:
+        ++p.done;
+        break;
+      case UavState::failed:
+        ++p.failed;
+        break;
+    }
+    p.segments_done += slot->agent.segments_done();
+    p.segments_planned += slot->agent.segments_planned();
+  }
+  return p;
+}
+
+FleetCounters FleetAgent::counters() const {
+  const Impl& m = *impl_;
+  return {m.kpi_samples,    m.kpi_foreign,  m.kpi_ignored, m.status_samples,
+          m.status_foreign, m.status_stale, m.commands,    m.commands_deferred};
+}
+
+std::vector<UavResult> FleetAgent::results() const {
+  std::vector<UavResult> out;
+  out.reserve(impl_->slots.size());
+  for (const auto& slot : impl_->slots) {
+    const std::lock_guard lock(slot->mutex);
+    const UavAgent& a = slot->agent;
+    out.push_back({a.uav_id(), a.rd_seed(), a.state(), a.failure(), a.run(), a.segments_planned(),
+                   a.flight_wall_s()});
+  }
+  return out;
+}
+
+const FleetConfig& FleetAgent::config() const {
+  return impl_->config;
+}
+
+dds::Participant& FleetAgent::participant() {
+  return *impl_->participant;
+}
+}  // namespace skylink::agent

@@ -1,0 +1,311 @@
+// FleetAgent::Impl: building the entities, and everything that happens per sample: one
+// UAV's step under its lock, then its DDS writes.
+#include "fleet_agent_impl.hpp"
+
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <spdlog/fmt/fmt.h>
+
+#include "skylink/agent/agent_logger.hpp"
+#include "skylink/agent/dds_translation.hpp"
+#include "skylink/agent/uav_filter.hpp"
+#include "skylink/agent/uav_ids.hpp"
+#include "skylink/dds/return_code.hpp"
+#include "skylink/dds/topic_traits.hpp"
+#include "skylink/dds/writer_identity.hpp"
+
+namespace skylink::agent {
+
+namespace {
+
+// A status written more than this before the agent registered its UAV belongs to an earlier
+// flight of the same uav_id (the service keeps statuses TRANSIENT_LOCAL). The margin covers
+// clock offsets between hosts.
+constexpr double kStaleStatusMargin_s = 1.0;
+
+// Depth of the agent's status reader: a status and the next one of the same UAV (an EXPIRED
+// after the acceptance, a second acceptance) are both kept until the listener takes them
+// (the XML profile has depth 1).
+constexpr std::int32_t kStatusReaderDepth = 4;
+
+double seconds_of(const rtps::Time_t& t) {
+  return static_cast<double>(t.seconds()) + static_cast<double>(t.nanosec()) * 1e-9;
+}
+
+}  // namespace
+
+double now_source_s() {
+  rtps::Time_t t;
+  rtps::Time_t::now(t);
+  return seconds_of(t);
+}
+
+FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), config(std::move(c)) {
+  if (config.uav_ids.empty()) throw std::invalid_argument("FleetAgent: no UAVs");
+  const std::uint32_t first = config.uav_ids.front();
+  (void)make_registration(profile, first, config.seed_base);  // InputError before any DDS
+  slots.reserve(config.uav_ids.size());
+  for (const std::uint32_t id : config.uav_ids) {
+    slots.push_back(std::make_unique<Slot>(id, rd_seed_for(id, first, config.seed_base), profile));
+    Slot* slot = slots.back().get();
+    by_id.emplace(id, slot);
+  }
+
+  participant = std::make_unique<dds::Participant>(config.participant);
+  const UavFilter filter = make_uav_filter(config.uav_ids);
+  if (!filter.exact) {
+    agent_logger()->info(
+        "uavs={}: more id runs than filter parameters; filtering [{}, {}] and "
+        "dropping the ids in between",
+        format_uav_ids(config.uav_ids), config.uav_ids.front(), config.uav_ids.back());
+  }
+  auto& status_topic = participant->create_filtered_topic(
+      dds::TopicId::registration_status, std::string(dds::kRegistrationStatusTopic) + "/agent",
+      filter.expression, filter.parameters);
+  auto& kpi_topic = participant->create_filtered_topic(dds::TopicId::link_kpi,
+                                                       std::string(dds::kLinkKpiTopic) + "/agent",
+                                                       filter.expression, filter.parameters);
+
+  dds::ReaderOptions status_options;
+  status_options.listener = &status_listener;
+  status_options.filtered_topic = &status_topic;
+  status_options.edit_qos = [](fdds::DataReaderQos& qos) {
+    qos.history().depth = kStatusReaderDepth;
+    qos.resource_limits().max_samples_per_instance = kStatusReaderDepth;
+    qos.resource_limits().max_samples = qos.resource_limits().max_instances * kStatusReaderDepth;
+  };
+  status_reader = &participant->create_reader(dds::TopicId::registration_status, status_options);
+
+  dds::ReaderOptions kpi_options;
+  kpi_options.listener = &kpi_listener;
+  kpi_options.filtered_topic = &kpi_topic;
+  kpi_reader = &participant->create_reader(dds::TopicId::link_kpi, kpi_options);
+
+  dds::WriterOptions command_options;
+  command_options.listener = &command_listener;
+  command_options.mask = fdds::StatusMask::publication_matched();
+  command_writer = &participant->create_writer(dds::TopicId::speed_command, command_options);
+  registration_writer = &participant->create_writer(dds::TopicId::registration);
+  agent_logger()->debug("uavs={}: filter \"{}\"", format_uav_ids(config.uav_ids),
+                        filter.expression);
+}
+
+void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
+  const std::uint32_t uav = slot.agent.uav_id();
+  if (pending.command) {
+    msg::SpeedCommand command = to_command(uav, *pending.command);
+    const ReturnCode rc = command_writer->write(&command, fdds::HANDLE_NIL);
+    if (rc == ReturnCode::RETCODE_OK) {
+      ++commands;
+    } else {
+      with_slot(slot, [&](Pending&) {
+        slot.agent.fail(FailureKind::internal, "writing the SpeedCommand of segment " +
+                                                   std::to_string(pending.command->segment_index) +
+                                                   ": " + dds::return_code_name(rc));
+      });
+    }
+  }
+  if (pending.dispose) {
+    msg::Registration key;
+    key.uav_id(uav);
+    const ReturnCode rc = registration_writer->dispose(&key, fdds::HANDLE_NIL);
+    if (rc != ReturnCode::RETCODE_OK) {
+      agent_logger()->warn("uav={}: disposing the registration: {}", uav,
+                           dds::return_code_name(rc));
+    }
+  }
+  if (pending.ended) {
+    ++terminal;
+    notify();
+  }
+}
+
+// --- the listeners ------------------------------------------------------------------------
+
+void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
+  msg::LinkKpi sample;
+  fdds::SampleInfo info;
+  while (reader.take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+    if (stopping) continue;
+    // Disposals: Fast DDS 2.9 delivers none to a content-filtered reader (the filter rejects
+    // key-only samples); an expiry comes as an EXPIRED status, which is data.
+    if (!info.valid_data) continue;
+    ++kpi_samples;
+    Slot* slot = find(sample.uav_id());
+    if (slot == nullptr) {
+      ++kpi_foreign;
+      continue;
+    }
+    const SegmentKpi kpi = to_segment_kpi(sample);
+    with_slot(*slot, [&](Pending& pending) {
+      slot->last_heard = Clock::now();
+      switch (slot->agent.on_kpi(kpi)) {
+        case KpiOutcome::command:
+          pending.command = slot->agent.next_command();
+          break;
+        case KpiOutcome::done: {
+          const MissionSummary& s = slot->agent.run().summary;
+          agent_logger()->debug(
+              "uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s "
+              "HO={}",
+              slot->agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W, s.disconnected_s,
+              s.handovers);
+          break;
+        }
+        case KpiOutcome::ignored:
+          ++kpi_ignored;
+          break;
+        case KpiOutcome::failed:
+          break;
+      }
+    });
+  }
+}
+
+void FleetAgent::Impl::take_statuses(fdds::DataReader& reader) {
+  msg::RegistrationStatus sample;
+  fdds::SampleInfo info;
+  while (reader.take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+    if (stopping) continue;
+    if (!info.valid_data) continue;  // see take_kpis
+    ++status_samples;
+    Slot* slot = find(sample.uav_id());
+    if (slot == nullptr) {
+      ++status_foreign;
+      continue;
+    }
+    const ServiceStatus status = to_service_status(sample);
+    with_slot(*slot, [&](Pending& pending) { handle_status(*slot, status, info, pending); });
+  }
+}
+
+void FleetAgent::Impl::handle_status(Slot& slot, const ServiceStatus& status,
+                                     const fdds::SampleInfo& info, Pending& pending) {
+  UavAgent& agent = slot.agent;
+  if (is_terminal(agent.state())) return;
+  const double written_at_s = seconds_of(info.source_timestamp);
+  const dds::WriterGuid writer = dds::writer_guid(info);
+
+  if (agent.state() == UavState::waiting) {
+    if (written_at_s < slot.registered_at_s - kStaleStatusMargin_s) {
+      ++status_stale;  // an answer to an earlier flight of this uav_id
+      return;
+    }
+    slot.last_heard = Clock::now();
+    if (agent.on_status(status)) {
+      slot.status_writer = writer;
+      slot.last_status_at_s = written_at_s;
+      slot.accepted_once = true;
+      send_first_command(slot, pending);
+    }
+    return;
+  }
+
+  // Registered or flying.
+  slot.last_heard = Clock::now();
+  if (!status.accepted) {
+    agent.on_status(status);  // EXPIRED, or the service withdrew the UAV
+    return;
+  }
+  if (written_at_s <= slot.last_status_at_s && dds::same_writer(writer, slot.status_writer)) {
+    return;  // the answer acted on already, delivered again
+  }
+  // A newer acceptance: a service took the registration again (a restarted one gets it
+  // TRANSIENT_LOCAL) and waits for segment 0, so the flight starts over. The agent cannot wait
+  // for the old instances' disposal to tell: content-filtered readers never receive disposes
+  // in Fast DDS 2.9.
+  if (slot.command_deferred) {
+    slot.command_deferred = false;
+    --deferred;
+  }
+  if (agent.restart(status)) {
+    slot.status_writer = writer;
+    slot.last_status_at_s = written_at_s;
+    send_first_command(slot, pending);
+  }
+}
+
+void FleetAgent::Impl::on_command_reader_matched(const fdds::PublicationMatchedStatus& status) {
+  const rtps::GUID_t reader = rtps::iHandle2GUID(status.last_subscription_handle);
+  {
+    const std::lock_guard lock(matched_mutex);
+    if (status.current_count_change > 0) {
+      matched_prefixes.insert(reader.guidPrefix);
+    } else if (status.current_count_change < 0) {
+      const auto it = matched_prefixes.find(reader.guidPrefix);
+      if (it != matched_prefixes.end()) matched_prefixes.erase(it);
+    }
+  }
+  notify();  // run() sends the commands that waited for this reader
+}
+
+// --- commands and the run loop's chores ---------------------------------------------------
+
+bool FleetAgent::Impl::service_reader_matched(const dds::WriterGuid& service_writer) {
+  const std::lock_guard lock(matched_mutex);
+  return matched_prefixes.count(service_writer.guidPrefix) > 0;
+}
+
+void FleetAgent::Impl::send_first_command(Slot& slot, Pending& pending) {
+  // Commands are VOLATILE: one written before the service's command reader matched our
+  // writer would be lost, and the UAV would stall. The first command of a flight waits.
+  if (service_reader_matched(slot.status_writer)) {
+    pending.command = slot.agent.next_command();
+    return;
+  }
+  slot.command_deferred = true;
+  ++deferred;
+  ++commands_deferred;
+  notify();
+}
+
+void FleetAgent::Impl::flush_deferred() {
+  if (deferred == 0) return;
+  for (const auto& slot : slots) {
+    with_slot(*slot, [&](Pending& pending) {
+      if (!slot->command_deferred) return;
+      if (is_terminal(slot->agent.state())) {
+        slot->command_deferred = false;
+        --deferred;
+      } else if (service_reader_matched(slot->status_writer)) {
+        slot->command_deferred = false;
+        --deferred;
+        pending.command = slot->agent.next_command();
+      }
+    });
+  }
+}
+
+void FleetAgent::Impl::check_timeouts() {
+  const auto now = Clock::now();
+  const auto limit = std::chrono::duration<double>(config.timeout_s);
+  // One log line per kind of wait, naming the UAVs: a missing service times out every UAV.
+  std::map<std::string, std::vector<std::uint32_t>> timed_out;
+  for (const auto& slot : slots) {
+    with_slot(*slot, [&](Pending&) {
+      UavAgent& agent = slot->agent;
+      if (is_terminal(agent.state()) || now - slot->last_heard <= limit) return;
+      std::string waiting_for, detail;
+      if (agent.state() == UavState::waiting) {
+        waiting_for = "its RegistrationStatus";
+
+      } else if (slot->command_deferred) {
+        waiting_for = "the service's speed_command reader to match";
+      } else {
+        waiting_for = "a KPI";
+        detail = " (of segment " + std::to_string(agent.segments_done()) + ")";
+      }
+      agent.fail(FailureKind::timed_out,
+                 fmt::format("nothing from the service for {:g} s while waiting for {}{}",
+                             config.timeout_s, waiting_for, detail));
+      timed_out[waiting_for].push_back(agent.uav_id());
+    });
+  }
+  for (const auto& [waiting_for, ids] : timed_out) {
+    agent_logger()->error(
+        "uavs={}: timed out, nothing from the service for {:g} s while waiting "
+        "for {}",
+        format_uav_ids(ids), config.timeout_s, waiting_for);
+  }
+}
+
+}  // namespace skylink::agent

@@ -1,0 +1,157 @@
+// Private to fleet_agent*.cpp: the state behind FleetAgent. One Slot per UAV (its learner and
+// what the host knows of its exchange with the service), and Impl: the participant, the
+// listeners and the fleet-wide counters.
+#pragma once
+
+#include <fastdds/rtps/common/Time_t.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <unordered_map>
+
+#include "skylink/agent/fleet_agent.hpp"
+#include "skylink/agent/service_samples.hpp"
+#include "skylink/dds/writer_identity.hpp"
+
+namespace skylink::agent {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using Clock = std::chrono::steady_clock;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+// Now on the clock DDS source timestamps use (the system clock), in seconds.
+double now_source_s();
+
+// One UAV: its learner and what the host knows about its exchange with the service.
+struct Slot {
+  Slot(std::uint32_t uav_id, std::uint64_t rd_seed, const AgentProfile& profile)
+      : agent(uav_id, rd_seed, profile) {}
+
+  std::mutex mutex;  // guards everything below; the listeners and run() take it
+  UavAgent agent;
+  dds::WriterGuid status_writer;  // the writer of the status that started the current flight
+  double registered_at_s = 0.0;   // source clock when the registration was written
+  double last_status_at_s = 0.0;  // source time of the status acted on last
+  Clock::time_point last_heard{};
+  bool accepted_once = false;  // the service took the registration at least once
+  bool command_deferred = false;
+};
+
+struct FleetAgent::Impl {
+  Impl(const AgentProfile& p, FleetConfig c);
+  ~Impl() { participant.reset(); }  // entities first: listeners and slots outlive them
+
+  Slot* find(std::uint32_t uav_id) const {
+    const auto it = by_id.find(uav_id);
+    return it == by_id.end() ? nullptr : it->second;
+  }
+  void notify() {
+    {
+      const std::lock_guard lock(wake_mutex);
+      ++wake_epoch;
+    }
+    wake.notify_all();
+  }
+
+  // DDS writes decided under a slot's lock and made after it is released: a write may be
+  // delivered in the writing thread (intra-process, synchronous writers), straight into a
+  // listener that takes the same lock.
+  struct Pending {
+    std::optional<SpeedChoice> command;
+    bool ended = false;    // the UAV became done or failed in this step
+    bool dispose = false;  // withdraw its registration
+  };
+  // Runs step(pending) under the slot's lock, notes a transition to done/failed, then writes.
+  template <class Step>
+  void with_slot(Slot& slot, Step&& step);
+  void complete(Slot& slot, const Pending& pending);
+
+  void take_kpis(fdds::DataReader& reader);
+  void take_statuses(fdds::DataReader& reader);
+  void on_command_reader_matched(const fdds::PublicationMatchedStatus& status);
+  void handle_status(Slot& slot, const ServiceStatus& status, const fdds::SampleInfo& info,
+                     Pending& pending);
+  bool service_reader_matched(const dds::WriterGuid& service_writer);
+  void send_first_command(Slot& slot, Pending& pending);
+  void flush_deferred();
+  void check_timeouts();
+
+  struct KpiListener : fdds::DataReaderListener {
+    explicit KpiListener(Impl& i) : impl(i) {}
+    void on_data_available(fdds::DataReader* reader) override { impl.take_kpis(*reader); }
+    Impl& impl;
+  };
+  struct StatusListener : fdds::DataReaderListener {
+    explicit StatusListener(Impl& i) : impl(i) {}
+    void on_data_available(fdds::DataReader* reader) override { impl.take_statuses(*reader); }
+    Impl& impl;
+  };
+  struct CommandListener : fdds::DataWriterListener {
+    explicit CommandListener(Impl& i) : impl(i) {}
+    void on_publication_matched(fdds::DataWriter*,
+                                const fdds::PublicationMatchedStatus& status) override {
+      impl.on_command_reader_matched(status);
+    }
+    Impl& impl;
+  };
+
+  const AgentProfile& profile;
+  FleetConfig config;
+  std::vector<std::unique_ptr<Slot>> slots;
+  std::unordered_map<std::uint32_t, Slot*> by_id;
+
+  std::atomic<std::uint64_t> kpi_samples{0}, kpi_foreign{0}, kpi_ignored{0}, status_samples{0},
+      status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0};
+  std::atomic<std::size_t> terminal{0};
+  std::atomic<std::size_t> deferred{0};
+  std::atomic<bool> stop_requested{false};
+  std::atomic<bool> stopping{false};  // listeners drop samples from here on
+  std::atomic<int> stop_signal{0};
+  bool started = false;
+
+  std::mutex wake_mutex;
+  std::condition_variable wake;
+  std::uint64_t wake_epoch = 0;  // guarded by wake_mutex
+
+  std::mutex matched_mutex;
+  std::multiset<rtps::GuidPrefix_t> matched_prefixes;  // participants reading our commands
+
+  KpiListener kpi_listener{*this};
+  StatusListener status_listener{*this};
+  CommandListener command_listener{*this};
+  // Declared last, destroyed first: deleting it deletes the readers and writers below.
+  std::unique_ptr<dds::Participant> participant;
+  fdds::DataReader* kpi_reader = nullptr;
+  fdds::DataReader* status_reader = nullptr;
+  fdds::DataWriter* command_writer = nullptr;
+  fdds::DataWriter* registration_writer = nullptr;
+};
+
+template <class Step>
+void FleetAgent::Impl::with_slot(Slot& slot, Step&& step) {
+  Pending pending;
+  {
+    const std::lock_guard lock(slot.mutex);
+    const bool was_over = is_terminal(slot.agent.state());
+    step(pending);
+    if (!was_over && is_terminal(slot.agent.state())) {
+      pending.ended = true;
+      // The mission is over for this agent: withdraw the registration, so a restarted service
+      // does not take it up again. Not for a registration the service never took: the uav_id
+      // may be another agent's.
+      pending.dispose = slot.accepted_once;
+      pending.command.reset();
+    }
+  }
+  complete(slot, pending);
+}
+
+}  // namespace skylink::agent
