@@ -159,7 +159,7 @@
          KEEP_LAST 4: in lock-step at most one KPI per UAV is in flight; 4 leaves room for the
          real-time clock, where a slow agent may fall a few segments behind, while keeping
          the history bounded per UAV.
-         ASYNCHRONOUS publish mode: the measurement in the design brief gave about 3,300
+         ASYNCHRONOUS publish mode: a measurement on a 2-core host gave about 3,300
          round trips/s with RELIABLE synchronous writes against about 16,000 asynchronous;
          the service's workers hand the sample over and do not wait for the network.
          ================================================================================ -->

@@ -1,5 +1,5 @@
 // Every scenario field against its physical range, and the cross-field rules. Ranges come from
-// the paper, the standards the model follows, or the design brief; docs/config.md lists them.
+// the paper, the standards the model follows, or an assumption of docs/model.md; docs/config.md lists them.
 // A few "resource guards" refuse values that would make a run allocate or loop without bound.
 #include "skylink/config/validate_scenario.hpp"
 

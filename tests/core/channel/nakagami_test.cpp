@@ -1,5 +1,5 @@
 // Tests of the Nakagami-m (Gamma power) MGFs behind the exact ergodic rate (paper Section
-// II-B; design brief, "The exact ergodic rate").
+// II-B; docs/model.md, section 5).
 #include "skylink/channel/nakagami.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The scenario: every model parameter, as plain structs with the paper's defaults
-// (paper Table I and the design brief). Parsing lives in config/load_scenario.hpp and the
+// (paper Table I and the assumptions of docs/model.md). Parsing lives in config/load_scenario.hpp and the
 // semantic checks in config/validate_scenario.hpp; nothing here checks anything.
 #pragma once
 

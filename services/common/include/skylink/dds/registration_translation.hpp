@@ -1,5 +1,5 @@
 // Registration (DDS) <-> the core configuration of one UAV. This is the only place where the
-// DDS registration type meets core types (design brief: translate at the edge).
+// DDS registration type meets core types (DDS types are translated into core types at this edge only).
 //
 // Translation checks representation only (an unknown boundary code, a count that does not
 // fit, more waypoints than the IDL bound); the ranges (altitude, speeds, NaN) are checked by
