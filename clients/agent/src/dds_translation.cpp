@@ -1,5 +1,6 @@
 #include "skylink/agent/dds_translation.hpp"
 
+#include "skylink/dds/kpi_translation.hpp"
 #include "skylink/dds/registration_translation.hpp"
 
 namespace skylink::agent {
@@ -42,11 +43,7 @@ SegmentKpi to_segment_kpi(const msg::LinkKpi& sample) {
 }
 
 msg::SpeedCommand to_command(std::uint32_t uav_id, const SpeedChoice& choice) {
-  msg::SpeedCommand c;
-  c.uav_id(uav_id);
-  c.segment_index(choice.segment_index);
-  c.speed_mps(choice.speed_mps);
-  return c;
+  return dds::make_speed_command(uav_id, choice.segment_index, choice.speed_mps);
 }
 
 msg::Registration make_registration(const AgentProfile& profile, std::uint32_t uav_id,
