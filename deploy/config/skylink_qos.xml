@@ -40,9 +40,10 @@
          RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1: the writer keeps the latest registration
          of each UAV, so a service that restarts (or starts after the agents) receives every
          live registration again. Older registrations of the same UAV are of no use.
-         DYNAMIC_REUSABLE memory: the type is bounded by 1024 waypoints (about 16 KiB), but
-         almost every sample is a few hundred bytes; preallocating the bound for 10,000
-         UAVs would waste about 160 MiB per endpoint. Low rate: synchronous publishing.
+         DYNAMIC_REUSABLE memory on the writer: the type is bounded by 1024 waypoints (about
+         16 KiB), but almost every sample is a few hundred bytes, and the writer keeps one per
+         UAV; preallocating the bound for 10,000 UAVs would cost about 160 MiB. The reader
+         preallocates (see there). Low rate: synchronous publishing.
          ================================================================================ -->
     <data_writer profile_name="skylink_registration_writer">
       <topic>
@@ -94,7 +95,12 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
-      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+      <!-- PREALLOCATED_WITH_REALLOC, not DYNAMIC_REUSABLE: with Fast DDS 2.9 a dynamic
+           (DYNAMIC or DYNAMIC_REUSABLE) reader lost the registrations that an agent wrote
+           over shared memory after the match, all but the first one or two (found with
+           skylink-stress's registration ramp). Samples are taken at once, so the pool stays
+           near allocated_samples buffers of the type's bound. -->
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- ================================================================================
@@ -159,9 +165,11 @@
          KEEP_LAST 4: in lock-step at most one KPI per UAV is in flight; 4 leaves room for the
          real-time clock, where a slow agent may fall a few segments behind, while keeping
          the history bounded per UAV.
-         ASYNCHRONOUS publish mode: a measurement on a 2-core host gave about 3,300
-         round trips/s with RELIABLE synchronous writes against about 16,000 asynchronous;
-         the service's workers hand the sample over and do not wait for the network.
+         SYNCHRONOUS publish mode: the sample is sent in the writing thread, with no hand-over
+         to Fast DDS's asynchronous sender thread. Measured on the 2-core host with the
+         service and agents (docs/performance.md, "DDS"): 100 + 100 UAVs peaked at ~11,800
+         KPIs/s synchronous against ~8,600 asynchronous, and the agents spent 62 against
+         102 us of CPU per segment; at 1000 UAVs ~9,700 against ~7,400 KPIs/s.
          ================================================================================ -->
     <data_writer profile_name="skylink_link_kpi_writer">
       <topic>
@@ -184,7 +192,7 @@
           <kind>VOLATILE</kind>
         </durability>
         <publishMode>
-          <kind>ASYNCHRONOUS</kind>
+          <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
     </data_writer>
@@ -214,7 +222,7 @@
 
     <!-- ================================================================================
          skylink/speed_command: agent -> service, one sample per UAV and segment: hot path.
-         RELIABLE + VOLATILE + KEEP_LAST, ASYNCHRONOUS writer: as for link_kpi.
+         RELIABLE + VOLATILE + KEEP_LAST, SYNCHRONOUS writer: as for link_kpi.
          The reader keeps 8 per UAV rather than 4: commands for one UAV may come from a
          hostile writer too (the service rejects them by writer GUID), and a deeper queue
          makes it harder for such a flood to push the genuine command out before the
@@ -242,7 +250,7 @@
           <kind>VOLATILE</kind>
         </durability>
         <publishMode>
-          <kind>ASYNCHRONOUS</kind>
+          <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
     </data_writer>

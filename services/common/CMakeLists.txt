@@ -15,6 +15,7 @@ add_library(skylink_dds_common STATIC
   src/qos_profiles.cpp
   src/registration_translation.cpp
   src/return_code.cpp
+  src/uav_id_filter.cpp
   src/writer_identity.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_qos_xml.cpp)
 target_include_directories(skylink_dds_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

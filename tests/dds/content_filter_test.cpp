@@ -1,9 +1,11 @@
-// A ContentFilteredTopic on link_kpi with "uav_id = %0" gives an agent only its own UAV's
-// KPIs. (Needs the types' TypeObject: fastddsgen -typeobject.)
+// A ContentFilteredTopic on link_kpi gives an agent only its own UAVs' KPIs: with the DDS-SQL
+// filter "uav_id = %0" (needs the types' TypeObject: fastddsgen -typeobject) and with the
+// Skylink uav_id filter class (uav_id_filter.hpp) over id ranges.
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "skylink/dds/uav_id_filter.hpp"
 #include "support/sample_factory.hpp"
 #include "support/test_participant.hpp"
 #include "support/test_reader.hpp"
@@ -65,6 +67,55 @@ TEST(ContentFilter, EachFilteredReaderGetsOnlyItsUav) {
       EXPECT_EQ(received[i].data.segment_index(), i);
     }
   }
+}
+
+TEST(ContentFilter, TheUavIdClassPassesExactlyItsRanges) {
+  auto service = make_test_participant("service");
+  auto agent = make_test_participant("agent");  // hosts UAVs 2-4 and 8
+  auto& mine =
+      agent->create_filtered_topic(TopicId::link_kpi, "skylink/link_kpi/agent",
+                                   kUavIdFilterExpression, {"2-4", "8"}, kUavIdFilterClass);
+  TestReader<msg::LinkKpi> filtered(*agent);
+  filtered.filter(mine).init();
+  TestReader<msg::LinkKpi> everything(*agent);
+  everything.init();
+  TestWriter<msg::LinkKpi> writer(*service);
+  writer.init();
+  ASSERT_TRUE(writer.wait_discovery(2));
+
+  for (std::uint32_t uav = 0; uav < kUavs; ++uav) {
+    ASSERT_EQ(writer.send(make_kpi(uav, 0)), ReturnCode_t::RETCODE_OK);
+  }
+  EXPECT_EQ(everything.block_for(kUavs).size(), kUavs);
+  // Four KPIs pass; in order from one reliable writer, so a fifth would come before the last.
+  const auto received = filtered.block_for(4);
+  ASSERT_EQ(received.size(), 4U);
+  std::vector<std::uint32_t> ids;
+  for (const auto& r : received) ids.push_back(r.data.uav_id());
+  EXPECT_EQ(ids, (std::vector<std::uint32_t>{2, 3, 4, 8}));
+  ASSERT_EQ(writer.send(make_kpi(9, 1)), ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(writer.send(make_kpi(8, 1)), ReturnCode_t::RETCODE_OK);
+  // block_for takes the samples that came since the last call: UAV 9's would come first.
+  const auto next = filtered.block_for(1);
+  ASSERT_EQ(next.size(), 1U);
+  EXPECT_EQ(next[0].data.uav_id(), 8U);
+  EXPECT_EQ(next[0].data.segment_index(), 1U);
+}
+
+TEST(ContentFilter, TheUavIdClassRefusesBadParametersAndOtherExpressions) {
+  auto agent = make_test_participant("agent");
+  EXPECT_THROW(agent->create_filtered_topic(TopicId::link_kpi, "bad_range", kUavIdFilterExpression,
+                                            {"9-2"}, kUavIdFilterClass),
+               std::runtime_error);
+  EXPECT_THROW(agent->create_filtered_topic(TopicId::link_kpi, "bad_id", kUavIdFilterExpression,
+                                            {"x"}, kUavIdFilterClass),
+               std::runtime_error);
+  EXPECT_THROW(agent->create_filtered_topic(TopicId::link_kpi, "bad_expression", "uav_id = %0",
+                                            {"1"}, kUavIdFilterClass),
+               std::runtime_error);
+  EXPECT_THROW(agent->create_filtered_topic(TopicId::link_kpi, "no_range", kUavIdFilterExpression,
+                                            {}, kUavIdFilterClass),
+               std::runtime_error);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ TEST(EmbeddedQos, ParticipantWithoutAFileUsesTheEmbeddedProfiles) {
   Participant participant(config);
   const auto& qos = participant.create_writer(TopicId::link_kpi).get_qos();
   EXPECT_EQ(qos.resource_limits().max_instances, 10'000);
-  EXPECT_EQ(qos.publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_EQ(qos.history().depth, 4);  // Fast DDS's default is 1
   EXPECT_EQ(participant.domain_participant().get_qos().name().to_string(), "embedded");
 }
 

@@ -31,19 +31,24 @@ struct ExpectedQos {
   std::int32_t writer_depth;
   std::int32_t reader_depth;
   fdds::PublishModeQosPolicyKind publish_mode;
-  eprosima::fastrtps::rtps::MemoryManagementPolicy_t memory;
+  eprosima::fastrtps::rtps::MemoryManagementPolicy_t writer_memory;
+  eprosima::fastrtps::rtps::MemoryManagementPolicy_t reader_memory;
 };
 
 // The table of docs/dds.md "QoS per topic".
 const ExpectedQos kExpected[] = {
     {TopicId::registration, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1,
-     fdds::SYNCHRONOUS_PUBLISH_MODE, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE},
+     fdds::SYNCHRONOUS_PUBLISH_MODE, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
     {TopicId::registration_status, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1,
      fdds::SYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::link_kpi, fdds::VOLATILE_DURABILITY_QOS, 4, 4, fdds::ASYNCHRONOUS_PUBLISH_MODE,
+    {TopicId::link_kpi, fdds::VOLATILE_DURABILITY_QOS, 4, 4, fdds::SYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::ASYNCHRONOUS_PUBLISH_MODE,
+    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::SYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
 };
 
@@ -76,7 +81,7 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     EXPECT_EQ(w.resource_limits().max_samples_per_instance, expected.writer_depth);
     EXPECT_EQ(w.resource_limits().max_samples, kFleet * expected.writer_depth);
     EXPECT_EQ(w.publish_mode().kind, expected.publish_mode);
-    EXPECT_EQ(w.endpoint().history_memory_policy, expected.memory);
+    EXPECT_EQ(w.endpoint().history_memory_policy, expected.writer_memory);
 
     const fdds::DataReaderQos r = reader_qos(participant->subscriber(), expected.topic, {});
     EXPECT_EQ(r.reliability().kind,
@@ -87,7 +92,7 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     EXPECT_EQ(r.resource_limits().max_instances, kFleet);
     EXPECT_EQ(r.resource_limits().max_samples_per_instance, expected.reader_depth);
     EXPECT_EQ(r.resource_limits().max_samples, kFleet * expected.reader_depth);
-    EXPECT_EQ(r.endpoint().history_memory_policy, expected.memory);
+    EXPECT_EQ(r.endpoint().history_memory_policy, expected.reader_memory);
   }
 }
 
@@ -140,7 +145,7 @@ TEST(QosOverridesTest, NonPositiveFleetSizeIsRefused) {
   EXPECT_THROW(participant->create_writer(TopicId::link_kpi), std::runtime_error);
 }
 
-TEST(QosOverridesTest, FlowControllerGoesOnTheAsynchronousWritersOnly) {
+TEST(QosOverridesTest, FlowLimitPutsEveryWriterAsynchronousUnderTheController) {
   QosOverrides overrides;
   overrides.flow_limit = FlowLimit{64'000, 10};
   auto service = make_test_participant("service", overrides);
@@ -150,8 +155,10 @@ TEST(QosOverridesTest, FlowControllerGoesOnTheAsynchronousWritersOnly) {
   EXPECT_EQ(controllers[0]->max_bytes_per_period, 64'000);
   EXPECT_EQ(controllers[0]->period_ms, 10U);
 
+  // A flow controller only acts on asynchronous writers: none is left synchronous.
   const auto& status_writer = service->create_writer(TopicId::registration_status);
-  EXPECT_STRNE(status_writer.get_qos().publish_mode().flow_controller_name, kFlowControllerName);
+  EXPECT_EQ(status_writer.get_qos().publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
+  EXPECT_STREQ(status_writer.get_qos().publish_mode().flow_controller_name, kFlowControllerName);
 
   // Data still flows through the controlled writer.
   auto agent = make_test_participant("agent");
@@ -159,6 +166,7 @@ TEST(QosOverridesTest, FlowControllerGoesOnTheAsynchronousWritersOnly) {
   reader.init();
   testing::TestWriter<msg::LinkKpi> writer(*service);
   writer.init();
+  EXPECT_EQ(writer.writer().get_qos().publish_mode().kind, fdds::ASYNCHRONOUS_PUBLISH_MODE);
   EXPECT_STREQ(writer.writer().get_qos().publish_mode().flow_controller_name, kFlowControllerName);
   ASSERT_TRUE(writer.wait_discovery(1));
   ASSERT_EQ(writer.send(testing::make_kpi(1, 0)), ReturnCode_t::RETCODE_OK);

@@ -4,7 +4,9 @@
 // process answers every KPI with a command. Measured: round trip (KPI written -> its command
 // read, at the service), round trips per second, and CPU per round trip of each process.
 //
-//   --mode b    one reader per process on "uav_id >= %0 AND uav_id <= %1", dispatch by uav_id
+//   --mode b    one reader per process with the Skylink uav_id filter class ("1-100"),
+//               dispatch by uav_id
+//   --mode bsql the same with the DDS-SQL filter "uav_id >= %0 AND uav_id <= %1"
 //   --mode a    one ContentFilteredTopic reader per UAV ("uav_id = %0"); the service's writer
 //               filters for all of them (kpi_filtered_readers_max = uavs)
 //   --mode a32  the same at Fast DDS's default of 32 writer-side filter slots
@@ -29,6 +31,7 @@
 #include "skylink/dds/domain_id.hpp"
 #include "skylink/dds/participant.hpp"
 #include "skylink/dds/topic_traits.hpp"
+#include "skylink/dds/uav_id_filter.hpp"
 
 namespace {
 
@@ -135,7 +138,7 @@ struct EchoService : fdds::DataReaderListener, fdds::DataWriterListener {
 };
 
 int run_service(const Options& o, pid_t parent, int result_fd) {
-  const bool per_uav = o.mode != "b";
+  const bool per_uav = o.mode == "a" || o.mode == "a32";
   sd::ParticipantConfig config = bench_participant(o, "bench_service", parent);
   if (o.mode == "a") config.overrides.kpi_filtered_readers_max = o.uavs;
   sd::Participant participant(config);
@@ -203,7 +206,7 @@ struct AgentSide : fdds::DataReaderListener {
 };
 
 int run_agents(const Options& o, pid_t parent, pid_t child, int result_fd) {
-  const bool per_uav = o.mode != "b";
+  const bool per_uav = o.mode == "a" || o.mode == "a32";
   sd::Participant participant(bench_participant(o, "bench_agent", parent));
   AgentSide side;
   for (std::uint32_t u = 1; u <= o.uavs; ++u) side.owned.emplace(u, u - 1);
@@ -226,9 +229,14 @@ int run_agents(const Options& o, pid_t parent, pid_t child, int result_fd) {
       participant.create_reader(sd::TopicId::link_kpi, ro);
     }
   } else {
-    auto& topic = participant.create_filtered_topic(sd::TopicId::link_kpi, "skylink/link_kpi/agent",
-                                                    "uav_id >= %0 AND uav_id <= %1",
-                                                    {"1", std::to_string(o.uavs)});
+    const std::string last = std::to_string(o.uavs);
+    auto& topic =
+        o.mode == "bsql"
+            ? participant.create_filtered_topic(sd::TopicId::link_kpi, "skylink/link_kpi/agent",
+                                                "uav_id >= %0 AND uav_id <= %1", {"1", last})
+            : participant.create_filtered_topic(sd::TopicId::link_kpi, "skylink/link_kpi/agent",
+                                                sd::kUavIdFilterExpression, {"1-" + last},
+                                                sd::kUavIdFilterClass);
     sd::ReaderOptions ro;
     ro.listener = &side;
     ro.filtered_topic = &topic;
@@ -271,7 +279,8 @@ int main(int argc, char** argv) {
   Options o;
   app.add_option("--uavs", o.uavs, "UAVs in the agent process")->check(CLI::Range(1u, 10000u));
   app.add_option("--rounds", o.rounds, "Round trips per UAV")->check(CLI::Range(1u, 1000000u));
-  app.add_option("--mode", o.mode, "b | a | a32")->check(CLI::IsMember({"a", "a32", "b"}));
+  app.add_option("--mode", o.mode, "b | bsql | a | a32")
+      ->check(CLI::IsMember({"a", "a32", "b", "bsql"}));
   app.add_option("--domain", o.domain, "DDS domain (default: derived from the pid)")
       ->each([&](const std::string&) { o.domain_given = true; });
   app.add_flag("--sync-commands", o.sync_commands,

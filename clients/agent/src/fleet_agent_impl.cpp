@@ -60,10 +60,10 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   }
   auto& status_topic = participant->create_filtered_topic(
       dds::TopicId::registration_status, std::string(dds::kRegistrationStatusTopic) + "/agent",
-      filter.expression, filter.parameters);
-  auto& kpi_topic = participant->create_filtered_topic(dds::TopicId::link_kpi,
-                                                       std::string(dds::kLinkKpiTopic) + "/agent",
-                                                       filter.expression, filter.parameters);
+      filter.expression, filter.parameters, filter.filter_class);
+  auto& kpi_topic = participant->create_filtered_topic(
+      dds::TopicId::link_kpi, std::string(dds::kLinkKpiTopic) + "/agent", filter.expression,
+      filter.parameters, filter.filter_class);
 
   dds::ReaderOptions status_options;
   status_options.listener = &status_listener;
@@ -93,6 +93,11 @@ void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
   const std::uint32_t uav = slot.agent.uav_id();
   if (pending.command) {
     msg::SpeedCommand command = to_command(uav, *pending.command);
+    if (config.on_loop) {
+      const std::lock_guard lock(slot.mutex);
+      slot.command_segment = command.segment_index();
+      slot.command_written = Clock::now();
+    }
     const ReturnCode rc = command_writer->write(&command, fdds::HANDLE_NIL);
     if (rc == ReturnCode::RETCODE_OK) {
       ++commands;
@@ -138,6 +143,11 @@ void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
     const SegmentKpi kpi = to_segment_kpi(sample);
     with_slot(*slot, [&](Pending& pending) {
       slot->last_heard = Clock::now();
+      if (config.on_loop && slot->command_written != Clock::time_point{} &&
+          slot->command_segment == sample.segment_index()) {
+        config.on_loop(sample, slot->last_heard - slot->command_written);
+        slot->command_written = Clock::time_point{};
+      }
       switch (slot->agent.on_kpi(kpi)) {
         case KpiOutcome::command:
           pending.command = slot->agent.next_command();

@@ -13,6 +13,7 @@
 #include "skylink/dds/dds_logger.hpp"
 #include "skylink/dds/return_code.hpp"
 #include "skylink/dds/topic_traits.hpp"
+#include "skylink/dds/uav_id_filter.hpp"
 #include "skylink/kpiTypeObject.h"
 #include "skylink/registrationTypeObject.h"
 #include "skylink/statusTypeObject.h"
@@ -22,6 +23,8 @@ namespace skylink::dds {
 namespace fdds = eprosima::fastdds::dds;
 
 namespace {
+
+constexpr std::uint32_t kRegistrationSizeSlack = 2;
 
 std::size_t index_of(TopicId id) {
   return static_cast<std::size_t>(id);
@@ -41,16 +44,35 @@ void register_type_objects() {
   });
 }
 
+// No TypeObject or TypeInformation in the discovery data: a peer that lacks our types (the
+// Fast DDS 2.9 Discovery Server, any generic tool) builds them from those and crashes on
+// Registration's sequence of structs (eProsima/Fast-DDS #3296). Matching is by type name;
+// the local TypeObjects (register_type_objects) still serve the DDS-SQL filter.
+void no_type_object_on_the_wire(eprosima::fastdds::dds::TopicDataType& type) {
+  type.auto_fill_type_object(false);
+  type.auto_fill_type_information(false);
+}
+
 template <class T>
 fdds::TypeSupport make_type_support() {
-  // TypeSupport takes ownership of the PubSubType (Fast DDS API).
-  return fdds::TypeSupport(new typename TopicTraits<T>::PubSubType());
+  auto* type = new typename TopicTraits<T>::PubSubType();
+  no_type_object_on_the_wire(*type);
+  return fdds::TypeSupport(type);  // takes ownership (Fast DDS API)
 }
 
 fdds::TypeSupport type_support(TopicId id) {
   switch (id) {
-    case TopicId::registration:
-      return make_type_support<msg::Registration>();
+    case TopicId::registration: {
+      // The registration reader preallocates payloads of the type's bound (1024 waypoints,
+      // about 16.5 KiB) and Fast DDS drops a larger sample before the service sees it. The
+      // generated serializer does not enforce the bound, and a registration with too many
+      // waypoints must reach the service to be rejected with a reason: so the type admits
+      // twice the bound on the wire.
+      auto* type = new TopicTraits<msg::Registration>::PubSubType();
+      no_type_object_on_the_wire(*type);
+      type->m_typeSize *= kRegistrationSizeSlack;
+      return fdds::TypeSupport(type);  // takes ownership
+    }
     case TopicId::registration_status:
       return make_type_support<msg::RegistrationStatus>();
     case TopicId::link_kpi:
@@ -84,6 +106,7 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
                                 where + "create_participant");
   register_type_objects();
   try {
+    register_uav_id_filter(*participant_);
     for (const TopicId id : kAllTopics) {
       fdds::TypeSupport type = type_support(id);
       const std::string type_name = type.get_type_name();
@@ -154,11 +177,16 @@ fdds::DataReader& Participant::create_reader(TopicId id, const ReaderOptions& op
 
 fdds::ContentFilteredTopic& Participant::create_filtered_topic(
     TopicId id, const std::string& name, const std::string& expression,
-    const std::vector<std::string>& parameters) {
-  fdds::ContentFilteredTopic& filtered = check_created(
-      participant_->create_contentfilteredtopic(name, &topic(id), expression, parameters),
-      "create_contentfilteredtopic '" + name + "' on " + topic_name(id) + " with '" + expression +
-          "'");
+    const std::vector<std::string>& parameters, const std::string& filter_class) {
+  fdds::ContentFilteredTopic* created =
+      filter_class.empty()
+          ? participant_->create_contentfilteredtopic(name, &topic(id), expression, parameters)
+          : participant_->create_contentfilteredtopic(name, &topic(id), expression, parameters,
+                                                      filter_class.c_str());
+  fdds::ContentFilteredTopic& filtered =
+      check_created(created, "create_contentfilteredtopic '" + name + "' on " + topic_name(id) +
+                                 " with '" + expression + "'" +
+                                 (filter_class.empty() ? "" : " (class " + filter_class + ")"));
   const std::lock_guard lock(entities_mutex_);
   filtered_topics_.push_back(&filtered);
   return filtered;

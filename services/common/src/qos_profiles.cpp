@@ -1,5 +1,7 @@
 #include "skylink/dds/qos_profiles.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <limits>
@@ -100,6 +102,11 @@ fdds::DomainParticipantQos participant_qos(const QosOverrides& overrides) {
     controller->period_ms = overrides.flow_limit->period_ms;
     qos.flow_controllers().push_back(controller);
   }
+  if (overrides.udp_only) {
+    qos.transport().use_builtin_transports = false;
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
   return qos;
 }
 
@@ -112,7 +119,10 @@ fdds::DataWriterQos writer_qos(fdds::Publisher& publisher, TopicId id,
   if (overrides.fleet_size) {
     apply_fleet_size(qos.resource_limits(), qos.history(), *overrides.fleet_size);
   }
-  if (overrides.flow_limit && qos.publish_mode().kind == fdds::ASYNCHRONOUS_PUBLISH_MODE) {
+  if (overrides.flow_limit) {
+    // A flow controller only acts on asynchronous writers (Fast DDS 2.9): a limit asked for
+    // makes every writer asynchronous rather than leave the synchronous ones unlimited.
+    qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
     qos.publish_mode().flow_controller_name = kFlowControllerName;
   }
   if (overrides.kpi_filtered_readers_max && id == TopicId::link_kpi) {

@@ -79,26 +79,24 @@ TEST(UavIds, FormatsRunsOfConsecutiveIds) {
   EXPECT_EQ(ranges[1].last, 4294967295U);
 }
 
-TEST(UavFilter, OneRangeUsesTwoParameters) {
+TEST(UavFilter, OneRangeIsOneParameterOfTheUavIdClass) {
   const UavFilter f = make_uav_filter(parse_uav_ids("101-200"));
-  EXPECT_EQ(f.expression, "uav_id >= %0 AND uav_id <= %1");
-  EXPECT_EQ(f.parameters, (std::vector<std::string>{"101", "200"}));
+  EXPECT_EQ(f.filter_class, "SKYLINK_UAV_ID");
+  EXPECT_EQ(f.expression, "uav_id");
+  EXPECT_EQ(f.parameters, (std::vector<std::string>{"101-200"}));
   EXPECT_TRUE(f.exact);
 }
 
-TEST(UavFilter, SeveralRunsAreJoinedByOr) {
+TEST(UavFilter, EachRunIsOneParameter) {
   const UavFilter f = make_uav_filter(parse_uav_ids("1-3,7,9-10"));
-  EXPECT_EQ(f.expression,
-            "(uav_id >= %0 AND uav_id <= %1) OR uav_id = %2 OR (uav_id >= %3 AND uav_id <= %4)");
-  EXPECT_EQ(f.parameters, (std::vector<std::string>{"1", "3", "7", "9", "10"}));
+  EXPECT_EQ(f.parameters, (std::vector<std::string>{"1-3", "7", "9-10"}));
   EXPECT_TRUE(f.exact);
 }
 
 TEST(UavFilter, TooManyRunsFallBackToTheBoundingRange) {
-  // 1,3,5,7: four single ids need four parameters; with at most three, [1, 7].
+  // 1,3,5,7: four runs; with at most three parameters, [1, 7].
   const UavFilter f = make_uav_filter(ids({1, 3, 5, 7}), 3);
-  EXPECT_EQ(f.expression, "uav_id >= %0 AND uav_id <= %1");
-  EXPECT_EQ(f.parameters, (std::vector<std::string>{"1", "7"}));
+  EXPECT_EQ(f.parameters, (std::vector<std::string>{"1-7"}));
   EXPECT_FALSE(f.exact);
   EXPECT_TRUE(make_uav_filter(ids({1, 3, 5, 7}), 4).exact);
 }

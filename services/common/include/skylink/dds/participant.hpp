@@ -77,11 +77,13 @@ class Participant {
   eprosima::fastdds::dds::DataWriter& create_writer(TopicId id, const WriterOptions& options = {});
   eprosima::fastdds::dds::DataReader& create_reader(TopicId id, const ReaderOptions& options = {});
 
-  // A ContentFilteredTopic over the topic with the DDS-SQL filter, e.g. expression
-  // "uav_id = %0" and parameters {"17"}. The name must be unique in the participant.
+  // A ContentFilteredTopic over the topic. With no filter class it is the DDS-SQL filter, e.g.
+  // expression "uav_id = %0" and parameters {"17"}; with kUavIdFilterClass (uav_id_filter.hpp,
+  // registered on every Participant) expression "uav_id" and parameters {"1-50", "60"}.
+  // The name must be unique in the participant.
   eprosima::fastdds::dds::ContentFilteredTopic& create_filtered_topic(
       TopicId id, const std::string& name, const std::string& expression,
-      const std::vector<std::string>& parameters);
+      const std::vector<std::string>& parameters, const std::string& filter_class = {});
 
   // Deletes an entity created by this participant before the destructor would.
   void delete_writer(eprosima::fastdds::dds::DataWriter& writer);

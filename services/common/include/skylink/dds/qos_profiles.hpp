@@ -54,9 +54,12 @@ struct QosOverrides {
   // ContentFilteredTopic readers it filters for (Fast DDS default 32; readers past that
   // filter for themselves). Not readable from XML in 2.9.
   std::optional<std::size_t> kpi_filtered_readers_max;
+  // UDPv4 only: no shared-memory transport, so that processes on one machine talk as if on
+  // different hosts (network namespaces share /dev/shm).
+  bool udp_only = false;
 };
 
-// Participant QoS from kParticipantProfile plus the flow controller of the overrides.
+// Participant QoS from kParticipantProfile plus the flow controller and transport overrides.
 // The profiles must be loaded (load_qos_profiles). Throws std::runtime_error.
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const QosOverrides& overrides);
 
