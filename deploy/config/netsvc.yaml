@@ -18,6 +18,18 @@ service:
   # "" = the default partition. Flag: --partition.
   partition: ""
 
+  # The uav_ids this instance serves: comma-separated ids or ranges first-last, e.g.
+  # "1-5000" or "1-100,200". "" = every id. Shards of one fleet split the ids between them
+  # and each UAV is served by exactly one; agents need no change (docs/dds.md, "Shards").
+  # At most 100 ranges. Flag: --shard.
+  shard_uav_ids: ""
+
+  # true: UDPv4 only, no shared-memory transport, as between hosts. Needed where processes
+  # share /dev/shm but not a network (network namespaces); agents use --udp-only too. With
+  # ROS_DISCOVERY_SERVER=host:port in the environment Fast DDS discovers through that
+  # Discovery Server instead of multicast (docs/deploy.md). Flag: --udp-only.
+  udp_only: false
+
   # lockstep: a segment is flown and its LinkKpi published as soon as its command arrives
   #           (simulated time runs as fast as the machine allows).
   # realtime: the LinkKpi is published duration_s * time_scale seconds (wall clock) after the

@@ -30,6 +30,10 @@ void add_command_line(CLI::App& app, CommandLine& c) {
   add_override(app, "--qos-file", c.qos_file,
                "service.qos_file: Fast DDS profiles XML (default: the embedded profiles)");
   add_override(app, "--partition", c.partition, "service.partition: DDS partition (default none)");
+  add_override(app, "--shard", c.shard_uav_ids,
+               "service.shard_uav_ids: the uav_ids this shard serves, e.g. 1-5000 (default all)");
+  app.add_flag("--udp-only", c.udp_only,
+               "service.udp_only: UDPv4 only, no shared memory (default: both)");
   add_override(app, "--clock", c.clock, "service.clock: lockstep (default) or realtime");
   add_override(app, "--time-scale", c.time_scale,
                "service.time_scale: realtime wall seconds per simulated second (default 1)");
@@ -67,6 +71,8 @@ NetsvcConfig resolve_config(const CommandLine& c) {
   if (c.domain_id) service.domain_id = *c.domain_id;
   if (c.qos_file) service.qos_file = *c.qos_file;
   if (c.partition) service.partition = *c.partition;
+  if (c.shard_uav_ids) service.shard_uav_ids = *c.shard_uav_ids;
+  if (c.udp_only) service.udp_only = true;
   if (c.clock) {
     if (*c.clock == "lockstep") {
       service.clock = ClockMode::lockstep;

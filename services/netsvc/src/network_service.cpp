@@ -15,6 +15,7 @@
 #include "skylink/config/validate_scenario.hpp"
 #include "skylink/dds/participant.hpp"
 #include "skylink/dds/topics.hpp"
+#include "skylink/dds/uav_id_filter.hpp"
 #include "skylink/netsvc/loggers.hpp"
 #include "timer_thread.hpp"
 #include "worker_pool.hpp"
@@ -120,9 +121,25 @@ struct NetworkService::Impl {
     registration_options.mask << fdds::StatusMask::subscription_matched()
                               << fdds::StatusMask::sample_rejected()
                               << fdds::StatusMask::sample_lost();
+    // A shard reads only its own uav_ids' registrations and commands; the agents need no
+    // change, and the writers of the agents filter for the shard (uav_id_filter.hpp).
+    const std::string& shard = config.service.shard_uav_ids;
+    if (!shard.empty()) {
+      const std::vector<std::string> parameters =
+          dds::uav_id_filter_parameters(dds::parse_uav_id_ranges(shard));
+      registration_options.filtered_topic = &participant->create_filtered_topic(
+          dds::TopicId::registration, std::string(dds::kRegistrationTopic) + "/shard",
+          dds::kUavIdFilterExpression, parameters, dds::kUavIdFilterClass);
+    }
     registration_reader =
         &participant->create_reader(dds::TopicId::registration, registration_options);
     dds::ReaderOptions command_options = registration_options;
+    if (!shard.empty()) {
+      command_options.filtered_topic = &participant->create_filtered_topic(
+          dds::TopicId::speed_command, std::string(dds::kSpeedCommandTopic) + "/shard",
+          dds::kUavIdFilterExpression,
+          dds::uav_id_filter_parameters(dds::parse_uav_id_ranges(shard)), dds::kUavIdFilterClass);
+    }
     command_options.listener = &command_listener;
     // KEEP_ALL within the profile's limits (8 per UAV): Fast DDS may queue several samples of
     // one instance before the listener runs (a datagram holds many), and with KEEP_LAST a
@@ -204,6 +221,7 @@ void NetworkService::configure() {
     participant_config.qos_file = service.qos_file;
     participant_config.name = "skylink-netsvc";
     participant_config.partition = service.partition;
+    participant_config.overrides.udp_only = service.udp_only;
     participant_config.overrides.fleet_size = kInstanceHeadroom * service.max_uavs;
     s.participant = std::make_unique<dds::Participant>(participant_config);
     s.writers = std::make_unique<FleetWriters>(*s.participant);

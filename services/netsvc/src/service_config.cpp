@@ -11,14 +11,17 @@
 #include <thread>
 #include <vector>
 
+#include "skylink/dds/uav_id_filter.hpp"
+
 namespace skylink::netsvc {
 
 namespace {
 
 constexpr const char* kSection = "service";
-const std::vector<std::string> kKeys{
-    "domain_id",          "qos_file",      "partition",      "clock",    "time_scale",
-    "command_deadline_s", "done_linger_s", "worker_threads", "max_uavs", "summary_period_s"};
+const std::vector<std::string> kKeys{"domain_id",      "qos_file",           "partition",
+                                     "shard_uav_ids",  "udp_only",           "clock",
+                                     "time_scale",     "command_deadline_s", "done_linger_s",
+                                     "worker_threads", "max_uavs",           "summary_period_s"};
 
 std::string field(const std::string& key) {
   return std::string(kSection) + "." + key;
@@ -83,6 +86,15 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     } else {
       read_scalar(node, key, "a partition name, or \"\" for the default", c.partition, errors);
     }
+  } else if (key == "shard_uav_ids") {
+    if (node.IsNull()) {
+      c.shard_uav_ids.clear();
+    } else {
+      read_scalar(node, key, "uav_id ranges such as \"1-5000\", or \"\" for all", c.shard_uav_ids,
+                  errors);
+    }
+  } else if (key == "udp_only") {
+    read_scalar(node, key, "true or false", c.udp_only, errors);
   } else if (key == "clock") {
     std::string text;
     if (!read_scalar(node, key, "lockstep or realtime", text, errors)) return;
@@ -134,6 +146,17 @@ FieldErrors validate_service_config(const ServiceConfig& c) {
   }
   if (!c.qos_file.empty() && !std::ifstream(c.qos_file).good()) {
     errors.push_back({field("qos_file"), c.qos_file, "a readable Fast DDS profiles file, or \"\""});
+  }
+  if (!c.shard_uav_ids.empty()) {
+    try {
+      const std::vector<dds::UavIdRange> ranges = dds::parse_uav_id_ranges(c.shard_uav_ids);
+      if (ranges.size() > dds::kMaxUavIdRanges) throw std::invalid_argument("too many ranges");
+    } catch (const std::invalid_argument&) {
+      errors.push_back({field("shard_uav_ids"), c.shard_uav_ids,
+                        fmt::format("comma-separated ids or ranges first-last (first <= last), at "
+                                    "most {}, e.g. \"1-5000\"; or \"\" for all",
+                                    dds::kMaxUavIdRanges)});
+    }
   }
   check_range("time_scale", c.time_scale, 0.0, kMaxTimeScale, true, errors);
   check_range("command_deadline_s", c.command_deadline_s, 0.0, kMaxDuration_s, true, errors);
@@ -209,6 +232,8 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::Key << "domain_id" << YAML::Value << c.domain_id;
   out << YAML::Key << "qos_file" << YAML::Value << YAML::DoubleQuoted << c.qos_file;
   out << YAML::Key << "partition" << YAML::Value << YAML::DoubleQuoted << c.partition;
+  out << YAML::Key << "shard_uav_ids" << YAML::Value << YAML::DoubleQuoted << c.shard_uav_ids;
+  out << YAML::Key << "udp_only" << YAML::Value << c.udp_only;
   out << YAML::Key << "clock" << YAML::Value << clock_name(c.clock);
   out << YAML::Key << "time_scale" << YAML::Value << fmt::format("{}", c.time_scale);
   out << YAML::Key << "command_deadline_s" << YAML::Value

@@ -61,6 +61,8 @@ service:
   domain_id: 17
   qos_file: ""
   partition: fleet_a
+  shard_uav_ids: "1-5000,7000"
+  udp_only: true
   clock: realtime
   time_scale: 0.25
   command_deadline_s: 2.5
@@ -73,6 +75,8 @@ service:
   const ServiceConfig& c = load.config;
   EXPECT_EQ(c.domain_id, 17u);
   EXPECT_EQ(c.partition, "fleet_a");
+  EXPECT_EQ(c.shard_uav_ids, "1-5000,7000");
+  EXPECT_TRUE(c.udp_only);
   EXPECT_EQ(c.clock, ClockMode::realtime);
   EXPECT_EQ(c.time_scale, 0.25);
   EXPECT_EQ(c.command_deadline_s, 2.5);
@@ -126,8 +130,13 @@ TEST(ServiceConfig, RangesAreCheckedWithValueAndAllowedRange) {
   c.worker_threads = 2000;
   c.max_uavs = 0;
   c.summary_period_s = std::numeric_limits<double>::infinity();
+  c.shard_uav_ids = "1-50,40-";
   const FieldErrors errors = validate_service_config(c);
-  EXPECT_EQ(errors.size(), 8u) << format_errors(errors);
+  EXPECT_EQ(errors.size(), 9u) << format_errors(errors);
+  const FieldError* shard = find_field(errors, "service.shard_uav_ids");
+  ASSERT_NE(shard, nullptr);
+  EXPECT_EQ(shard->value, "1-50,40-");
+  EXPECT_NE(shard->allowed.find("first-last"), std::string::npos);
   const FieldError* domain = find_field(errors, "service.domain_id");
   ASSERT_NE(domain, nullptr);
   EXPECT_EQ(domain->value, "233");
@@ -147,6 +156,8 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   ServiceConfig c;
   c.domain_id = 42;
   c.partition = "p q";
+  c.shard_uav_ids = "10-20";
+  c.udp_only = true;
   c.clock = ClockMode::realtime;
   c.time_scale = 0.1;  // not exact in binary: the YAML must keep every digit
   c.command_deadline_s = 1.0 / 3.0;
@@ -158,6 +169,8 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
   EXPECT_EQ(load.config.domain_id, c.domain_id);
   EXPECT_EQ(load.config.partition, c.partition);
+  EXPECT_EQ(load.config.shard_uav_ids, c.shard_uav_ids);
+  EXPECT_EQ(load.config.udp_only, c.udp_only);
   EXPECT_EQ(load.config.clock, c.clock);
   EXPECT_EQ(load.config.time_scale, c.time_scale);
   EXPECT_EQ(load.config.command_deadline_s, c.command_deadline_s);

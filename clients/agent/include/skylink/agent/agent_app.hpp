@@ -30,6 +30,7 @@ struct AgentArgs {
   std::uint32_t domain = 0;
   std::string qos_file;   // "" = the QoS compiled in
   std::string partition;  // "" = the default partition
+  bool udp_only = false;  // UDPv4 only, no shared memory
   std::string out;
   double timeout_s = 60.0;
   bool progress = false;

@@ -21,6 +21,8 @@ struct CommandLine {
   std::optional<std::uint32_t> domain_id;
   std::optional<std::string> qos_file;
   std::optional<std::string> partition;
+  std::optional<std::string> shard_uav_ids;
+  bool udp_only = false;
   std::optional<std::string> clock;
   std::optional<double> time_scale;
   std::optional<double> command_deadline_s;

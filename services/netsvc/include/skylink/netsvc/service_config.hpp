@@ -21,6 +21,10 @@ struct ServiceConfig {
   std::uint32_t domain_id = 0;  // DDS domain; 0..232 with the default port mapping
   std::string qos_file;         // Fast DDS profiles XML; "" = the embedded skylink_qos.xml
   std::string partition;        // DDS partition; "" = the default partition
+  // The uav_ids this instance serves, e.g. "1-5000" or "1-100,200"; "" = all. Shards of one
+  // fleet split the ids between them (content filters on registration and speed_command).
+  std::string shard_uav_ids;
+  bool udp_only = false;  // UDPv4 only, no shared memory (hosts in network namespaces)
   ClockMode clock = ClockMode::lockstep;
   double time_scale = 1.0;           // realtime: wall seconds per simulated second
   double command_deadline_s = 10.0;  // a live UAV with no valid command this long expires
