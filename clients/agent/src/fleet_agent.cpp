@@ -1,5 +1,8 @@
 #include "skylink/agent/fleet_agent.hpp"
 
+#include <algorithm>
+#include <thread>
+
 #include "fleet_agent_impl.hpp"
 #include "skylink/agent/agent_logger.hpp"
 #include "skylink/agent/dds_translation.hpp"
@@ -19,7 +22,15 @@ void FleetAgent::start() {
   Impl& m = *impl_;
   if (m.started) throw std::logic_error("FleetAgent::start: already started");
   m.started = true;
-  for (const auto& slot : m.slots) {
+  const auto t0 = Clock::now();
+  const auto ramp = std::chrono::duration<double>(std::max(m.config.registration_ramp_s, 0.0));
+  for (std::size_t k = 0; k < m.slots.size(); ++k) {
+    const auto& slot = m.slots[k];
+    if (ramp.count() > 0.0) {
+      const double share = static_cast<double>(k) / static_cast<double>(m.slots.size());
+      std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(ramp * share));
+      if (m.stop_requested) break;
+    }
     msg::Registration registration =
         make_registration(m.profile, slot->agent.uav_id(), slot->agent.rd_seed());
     {
@@ -145,7 +156,7 @@ std::vector<UavResult> FleetAgent::results() const {
     const std::lock_guard lock(slot->mutex);
     const UavAgent& a = slot->agent;
     out.push_back({a.uav_id(), a.rd_seed(), a.state(), a.failure(), a.run(), a.segments_planned(),
-                   a.flight_wall_s()});
+                   a.flight_wall_s(), slot->accepted_once});
   }
   return out;
 }

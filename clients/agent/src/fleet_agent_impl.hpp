@@ -43,6 +43,9 @@ struct Slot {
   Clock::time_point last_heard{};
   bool accepted_once = false;  // the service took the registration at least once
   bool command_deferred = false;
+  // The last command written (FleetConfig::on_loop): its segment and when.
+  std::uint32_t command_segment = 0;
+  Clock::time_point command_written{};
 };
 
 struct FleetAgent::Impl {

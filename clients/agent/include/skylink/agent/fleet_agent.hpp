@@ -18,6 +18,7 @@
 #include "skylink/agent/agent_profile.hpp"
 #include "skylink/agent/uav_agent.hpp"
 #include "skylink/dds/participant.hpp"
+#include "skylink/kpi.h"
 
 namespace skylink::agent {
 
@@ -28,6 +29,13 @@ struct FleetConfig {
   // A UAV that hears nothing from the service for this long (no status after its
   // registration, no KPI after a command) is given up: FailureKind::timed_out.
   double timeout_s = 60.0;
+  // start() spreads the registrations evenly over this many seconds (0 = all at once).
+  double registration_ramp_s = 0.0;
+  // Called from the KPI listener for each KPI that answers a command of this process, with
+  // the time from just before the command's write to the KPI's take (the agent's view of a
+  // lock-step loop: transport both ways plus the service's queue and computation) and the
+  // KPI itself. Must be cheap and thread-safe; empty = not measured.
+  std::function<void(const msg::LinkKpi& kpi, std::chrono::steady_clock::duration loop)> on_loop;
 };
 
 struct FleetProgress {
@@ -56,6 +64,7 @@ struct UavResult {
   MissionRun run;
   std::size_t segments_planned = 0;
   double flight_wall_s = 0.0;
+  bool accepted = false;  // the service accepted the registration at least once
 };
 
 struct FleetOutcome {
@@ -73,7 +82,7 @@ class FleetAgent {
   FleetAgent(const FleetAgent&) = delete;
   FleetAgent& operator=(const FleetAgent&) = delete;
 
-  // Writes every UAV's Registration (protocol step 1). Once.
+  // Writes every UAV's Registration (protocol step 1), over registration_ramp_s. Once.
   void start();
 
   // Blocks until every UAV is done or failed, or stop() is called (the unfinished UAVs then

@@ -1,0 +1,32 @@
+# End-to-end tests: the real skylink-netsvc and skylink-agent binaries as separate processes
+# on localhost, driven by bash scripts (each on its own pid-derived DDS domain and partition,
+# in its own temp dir). Only with SKYLINK_BUILD_DDS, once both programs exist.
+if(NOT SKYLINK_BUILD_DDS OR NOT TARGET skylink-netsvc OR NOT TARGET skylink-agent)
+  return()
+endif()
+
+# skylink_add_e2e_test(<name> <script>): e2e_<name>, run as
+# bash <script> <skylink-netsvc> <skylink-agent>.
+function(skylink_add_e2e_test name script)
+  add_test(NAME e2e_${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                   $<TARGET_FILE:skylink-netsvc> $<TARGET_FILE:skylink-agent>)
+  # RUN_SERIAL: each runs several DDS processes with timeouts; the scripts would stay apart
+  # anyway (domain and partition from their pid), but not compete for the cores.
+  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS e2e)
+endfunction()
+
+skylink_add_e2e_test(fleet_completes fleet_completes.sh)
+skylink_add_e2e_test(agent_sigkill agent_sigkill.sh)
+skylink_add_e2e_test(service_restart service_restart.sh)
+
+# skylink-stress end to end: a small fleet with a registration ramp and faulty agents (one
+# dies and must expire, one stalls, one lies). Its exit code is the verdict: 0 only if every
+# registration was answered, no KPI was lost, duplicated or out of order, and each faulty
+# behaviour ended as it must.
+if(TARGET skylink-stress)
+  add_test(NAME e2e_stress_smoke
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_smoke.sh $<TARGET_FILE:skylink-stress>
+                   $<TARGET_FILE:skylink-netsvc> ${CMAKE_CURRENT_SOURCE_DIR}/config/e2e.yaml)
+  set_tests_properties(e2e_stress_smoke PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS e2e)
+endif()
