@@ -1,0 +1,194 @@
+#include "skylink/stress/coordinator.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include "skylink/dds/domain_id.hpp"
+#include "skylink/mission/mission_world.hpp"
+#include "skylink/stress/child_process.hpp"
+#include "skylink/stress/stress_report.hpp"
+#include "skylink/stress/workers.hpp"
+
+namespace skylink::stress {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kServiceReadyLimit = std::chrono::seconds(120);
+constexpr auto kStopGrace = std::chrono::seconds(20);
+
+std::string number(double v) {
+  return fmt::format("{}", v);
+}
+
+std::vector<std::string> service_argv(const StressOptions& o, const std::string& binary) {
+  std::vector<std::string> a = {binary,
+                                "--domain",
+                                std::to_string(o.domain),
+                                "--clock",
+                                o.clock,
+                                "--time-scale",
+                                number(o.time_scale),
+                                "--command-deadline",
+                                number(o.command_deadline_s),
+                                "--max-uavs",
+                                std::to_string(o.uavs),
+                                "--summary-period",
+                                "1"};
+  if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
+  if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
+  if (o.service_workers > 0) a.insert(a.end(), {"--workers", std::to_string(o.service_workers)});
+  return a;
+}
+
+std::vector<std::string> worker_argv(const StressOptions& o, const std::string& self, int index,
+                                     Clock::time_point run_start) {
+  std::vector<std::string> a = {self,
+                                "--worker",
+                                std::to_string(index),
+                                "--t0-ns",
+                                std::to_string(run_start.time_since_epoch().count()),
+                                "--uavs",
+                                std::to_string(o.uavs),
+                                "--procs",
+                                std::to_string(o.procs),
+                                "--faulty-pct",
+                                number(o.faulty_pct),
+                                "--clock",
+                                o.clock,
+                                "--time-scale",
+                                number(o.time_scale),
+                                "--ramp-s",
+                                number(o.ramp_s),
+                                "--max-segments",
+                                std::to_string(o.max_segments),
+                                "--command-deadline",
+                                number(o.command_deadline_s),
+                                "--domain",
+                                std::to_string(o.domain),
+                                "--first-uav-id",
+                                std::to_string(o.first_uav_id),
+                                "--out",
+                                o.out};
+  if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
+  if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
+  return a;
+}
+
+// Builds (or loads from the disk cache) the radio map of the missions' altitude, so that the
+// service's first segments do not pay for it inside the measurement.
+void warm_radio_map(const StressOptions& o) {
+  const Scenario scenario = stress_scenario(o);
+  if (!scenario.radio_map.enabled) return;
+  const auto t0 = Clock::now();
+  MissionWorld(scenario).radio_map(scenario.uav.altitude_m);
+  spdlog::info("radio map at {} m ready in {:.1f} s (cache: radio_map.cache_dir)",
+               scenario.uav.altitude_m, std::chrono::duration<double>(Clock::now() - t0).count());
+}
+
+}  // namespace
+
+std::string find_service_binary(const StressOptions& o, const std::string& self_path) {
+  if (!o.service_bin.empty()) {
+    if (::access(o.service_bin.c_str(), X_OK) != 0) {
+      throw std::runtime_error("--service " + o.service_bin + ": not an executable file");
+    }
+    return o.service_bin;
+  }
+  const fs::path self = fs::absolute(self_path).parent_path();
+  for (const fs::path& p :
+       {self / "skylink-netsvc", self / ".." / ".." / "services" / "netsvc" / "skylink-netsvc"}) {
+    if (::access(p.c_str(), X_OK) == 0) return fs::weakly_canonical(p).string();
+  }
+  throw std::runtime_error("skylink-netsvc not found next to " + self.string() +
+                           " nor in the build tree; give it with --service");
+}
+
+int run_coordinator(StressOptions o, const std::string& self_path,
+                    const std::atomic<int>& stop_signal) {
+  if (o.domain == 0) o.domain = dds::domain_id_for_this_process();
+  fs::create_directories(o.out);
+  for (const auto& entry : fs::directory_iterator(o.out)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("worker-", 0) == 0 || name.rfind("loops-", 0) == 0) fs::remove(entry.path());
+  }
+  const std::string service_bin = find_service_binary(o, self_path);
+  warm_radio_map(o);
+
+  const std::string service_log = o.out + "/netsvc.log";
+  ChildProcess service(service_argv(o, service_bin), service_log);
+  if (!wait_for_text(service_log, "ready: domain=", service, kServiceReadyLimit)) {
+    spdlog::error("skylink-netsvc did not get ready (see {})", service_log);
+    return kExitCannotRun;
+  }
+  const ProcessUsage idle = process_usage(service.pid()).value_or(ProcessUsage{});
+  spdlog::info("service pid {} ready on domain {}, idle RSS {:.1f} MiB", service.pid(), o.domain,
+               idle.rss_kib / 1024.0);
+
+  const auto run_start = Clock::now();
+  const FleetSplit split = split_fleet(o);
+  std::vector<std::unique_ptr<ChildProcess>> workers;
+  const int processes = static_cast<int>(o.procs) + (split.faulty > 0 ? 1 : 0);
+  for (int i = 0; i < processes; ++i) {
+    workers.push_back(std::make_unique<ChildProcess>(worker_argv(o, self_path, i, run_start),
+                                                     fmt::format("{}/agents-{}.log", o.out, i)));
+  }
+  spdlog::info("{} agent processes started: {} healthy UAVs, {} faulty; ramp {} s, at most {} s",
+               processes, split.healthy, split.faulty, o.ramp_s, o.duration_s);
+
+  const auto deadline = run_start + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(o.duration_s));
+  bool stopped = false;
+  while (true) {
+    const bool all_ended =
+        std::all_of(workers.begin(), workers.end(), [](auto& w) { return w->poll().has_value(); });
+    if (all_ended) break;
+    if (!stopped && (Clock::now() >= deadline || stop_signal != 0)) {
+      spdlog::warn("{}: stopping the agents", stop_signal != 0 ? "signal" : "--duration-s reached");
+      for (auto& w : workers) w->signal(SIGTERM);
+      stopped = true;
+    }
+    if (stopped && Clock::now() >= deadline + kStopGrace) {
+      for (auto& w : workers) w->signal(SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const ProcessUsage end = process_usage(service.pid()).value_or(ProcessUsage{});
+  const int service_exit = service.stop(kStopGrace);
+  if (service_exit != 0) spdlog::warn("skylink-netsvc exited with {}", service_exit);
+
+  std::vector<WorkerResult> results;
+  std::vector<LoopRecord> loops;
+  bool missing = false;
+  for (int i = 0; i < processes; ++i) {
+    try {
+      results.push_back(read_worker_result(fmt::format("{}/worker-{}.json", o.out, i)));
+    } catch (const std::exception& e) {
+      spdlog::error("{} (exit {}; see {}/agents-{}.log)", e.what(), workers[i]->poll().value_or(-1),
+                    o.out, i);
+      missing = true;
+    }
+    const auto part = read_loop_records(fmt::format("{}/loops-{}.bin", o.out, i));
+    loops.insert(loops.end(), part.begin(), part.end());
+  }
+  StressReport report = build_report(o, results, std::move(loops), idle, end, service_log);
+  report.domain = o.domain;
+  if (missing) report.problems.push_back("an agent process wrote no result");
+  if (service_exit != 0) {
+    report.problems.push_back(fmt::format("skylink-netsvc exited with {}", service_exit));
+  }
+  write_report_files(report, o.out, o.plot);
+  std::fputs(format_report(report).c_str(), stdout);
+  std::printf("  outputs        %s/{stress.json,summary.txt,timeline.csv%s}\n", o.out.c_str(),
+              o.plot ? ",stress.png" : "");
+  return report.problems.empty() ? kExitPass : kExitProblems;
+}
+
+}  // namespace skylink::stress
