@@ -1,0 +1,14 @@
+# Multi-host test: a Discovery Server, two skylink-netsvc shards and a skylink-agent, each
+# "host" in a network namespace of its own, joined by a bridge in a fourth (netns_fleet.sh).
+# Needs root and `ip netns`; skips (exit 77) without them. Only with SKYLINK_BUILD_DDS, once
+# both programs exist.
+if(NOT SKYLINK_BUILD_DDS OR NOT TARGET skylink-netsvc OR NOT TARGET skylink-agent)
+  return()
+endif()
+
+add_test(NAME netns_fleet
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_fleet.sh
+                 $<TARGET_FILE:skylink-netsvc> $<TARGET_FILE:skylink-agent>)
+# RUN_SERIAL: several DDS processes on a 2-core host; the namespaces keep runs apart anyway.
+set_tests_properties(netns_fleet PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS netns
+                                            SKIP_RETURN_CODE 77)

@@ -1,0 +1,286 @@
+#!/usr/bin/env bash
+# netns_fleet: Skylink over three "hosts" that share nothing but a network. Four network
+# namespaces of this test's own:
+#
+#   sk-ds-<pid>      10.<a>.<b>.1  fast-discovery-server (Discovery Server, id 0)
+#   sk-svc-<pid>     10.<a>.<b>.2  two skylink-netsvc shards, --shard 1-20 and --shard 21-40
+#   sk-agents-<pid>  10.<a>.<b>.3  one skylink-agent, --uavs 1-40
+#   sk-sw-<pid>      the "switch": a bridge holding the other end of each host's veth
+#
+# Every program is started through deploy/launch/skylink-launch.sh with --discovery
+# 10.<a>.<b>.1:<port> (ROS_DISCOVERY_SERVER) and --udp-only, so the only way between them is
+# UDP through the bridge, found through the Discovery Server. The host's own network is not
+# touched: every link is created inside the namespaces. The scenario is the e2e one
+# (tests/e2e/config/e2e.yaml: 40 segments of 50 m, no radio map).
+#
+# Checks: the agent exits 0 with 40 UAV summaries; shard A's log registers exactly uavs 1-20,
+# once each, and shard B's exactly 21-40 (every UAV served once, by the right shard); each
+# shard counts its 20 missions done; both shards exit 0 on SIGTERM.
+# Skips (exit 77) when not root or when the namespaces or links cannot be made. Every wait
+# is bounded; the trap stops every process and deletes every namespace and link; logs are
+# printed on failure (NETNS_KEEP=1 keeps the temp dir of a passing run too).
+#   bash netns_fleet.sh <skylink-netsvc> <skylink-agent>
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+launcher="$here/../../deploy/launch/skylink-launch.sh"
+scenario="$here/../e2e/config/e2e.yaml"
+readonly name=netns_fleet poll_s=0.1 port=11811 segments=40
+
+skip() {
+  echo "SKIP ($name): needs root and ip netns: $*"
+  exit 77
+}
+fail() {
+  echo "FAIL ($name): $*" >&2
+  show_logs
+  exit 1
+}
+
+(($# == 2)) || { echo "usage: bash netns_fleet.sh <skylink-netsvc> <skylink-agent>" >&2; exit 2; }
+netsvc=$1
+agent=$2
+[[ -x $netsvc ]] || fail "skylink-netsvc not executable: $netsvc"
+[[ -x $agent ]] || fail "skylink-agent not executable: $agent"
+[[ -r $launcher && -r $scenario ]] || fail "launcher or scenario missing: $launcher $scenario"
+(($(id -u) == 0)) || skip "not root (uid $(id -u))"
+command -v ip >/dev/null || skip "no ip command (Debian package iproute2)"
+command -v fast-discovery-server >/dev/null ||
+  fail "no fast-discovery-server (Debian package fastdds-tools)"
+
+id=$$
+ns_ds=sk-ds-$id
+ns_svc=sk-svc-$id
+ns_agents=sk-agents-$id
+ns_sw=sk-sw-$id
+# 10.a.b.0/24 from the pid: a in 64-191, b in 0-255. The namespaces are isolated, so it
+# cannot clash with a real network; differing per run keeps two runs' logs apart.
+net="10.$((64 + (id >> 8) % 128)).$((id % 256))"
+ds_ip=$net.1
+svc_ip=$net.2
+agents_ip=$net.3
+namespaces=()
+pids=()
+tmp=""
+
+show_logs() {
+  local log
+  [[ -n $tmp ]] || return 0
+  for log in "$tmp"/*.log; do
+    [[ -e $log ]] || continue
+    echo "----- tail of $(basename "$log") -----" >&2
+    tail -n 40 "$log" >&2
+  done
+}
+
+alive() { kill -0 "$1" 2>/dev/null; }
+
+# On exit, whatever the reason: TERM (the discovery server: INT) every child, KILL what is
+# left after 10 s and anything else still in our namespaces, delete the links and the
+# namespaces, check that none is left.
+cleanup() {
+  local rc=$? pid ns deadline=$((SECONDS + 10)) left
+  set +e
+  trap - EXIT INT TERM
+  for pid in "${pids[@]}"; do alive "$pid" && kill -TERM "$pid" 2>/dev/null; done
+  while :; do
+    left=0
+    for pid in "${pids[@]}"; do alive "$pid" && left=1; done
+    ((left == 0 || SECONDS >= deadline)) && break
+    sleep "$poll_s"
+  done
+  for pid in "${pids[@]}"; do
+    if alive "$pid"; then
+      echo "$name: pid $pid ignored SIGTERM for 10 s; SIGKILL" >&2
+      kill -KILL "$pid" 2>/dev/null
+    fi
+    wait "$pid" 2>/dev/null
+  done
+  for ns in "${namespaces[@]}"; do
+    for pid in $(ip netns pids "$ns" 2>/dev/null); do kill -KILL "$pid" 2>/dev/null; done
+  done
+  for ns in "$ns_ds" "$ns_svc" "$ns_agents"; do
+    ip -n "$ns" link del eth0 2>/dev/null # and its peer in the switch
+  done
+  ip -n "$ns_sw" link del br0 2>/dev/null
+  for ns in "${namespaces[@]}"; do
+    ip netns del "$ns" 2>/dev/null || { echo "$name: cannot delete namespace $ns" >&2; rc=1; }
+  done
+  if ip netns list 2>/dev/null | grep -qE -- "^sk-(ds|svc|agents|sw)-$id( |$)"; then
+    echo "$name: namespaces left behind: $(ip netns list | grep -E -- "-$id( |$)")" >&2
+    rc=1
+  fi
+  if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
+    echo "$name: PASS; files kept in $tmp (NETNS_KEEP)"
+  elif ((rc == 0)); then
+    [[ -n $tmp ]] && rm -rf "$tmp"
+    echo "$name: PASS"
+  elif ((rc == 77)); then
+    [[ -n $tmp ]] && rm -rf "$tmp"
+  elif [[ -n $tmp ]]; then
+    echo "$name: failed (exit $rc); files kept in $tmp" >&2
+  fi
+  exit "$rc"
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+# --- the network ---------------------------------------------------------------------------
+out=$(ip netns add "$ns_sw" 2>&1) || skip "ip netns add $ns_sw failed: $out"
+namespaces+=("$ns_sw")
+for ns in "$ns_ds" "$ns_svc" "$ns_agents"; do
+  out=$(ip netns add "$ns" 2>&1) || skip "ip netns add $ns failed: $out"
+  namespaces+=("$ns")
+done
+tmp=$(mktemp -d -t "skylink-$name.XXXXXX")
+echo "$name: namespaces ${namespaces[*]} net=$net.0/24 dir=$tmp"
+
+# net_step <what> <ip args...>: one step of building the network; an environment that does
+# not allow it (no veth or bridge support) is a skip, not a failure of Skylink.
+net_step() {
+  local what=$1 out
+  shift
+  out=$(ip "$@" 2>&1) || skip "$what: ip $*: $out"
+}
+net_step "bridge" -n "$ns_sw" link add br0 type bridge
+net_step "bridge up" -n "$ns_sw" link set br0 up
+net_step "loopback" -n "$ns_sw" link set lo up
+# host_link <namespace> <port name on the bridge> <address>: eth0 in the host, its peer in
+# the switch on the bridge. Created inside the namespaces: the host's network never sees it.
+host_link() {
+  net_step "veth $2" -n "$1" link add eth0 type veth peer name "$2" netns "$ns_sw"
+  net_step "bridge port $2" -n "$ns_sw" link set "$2" master br0
+  net_step "bridge port $2 up" -n "$ns_sw" link set "$2" up
+  net_step "address $3" -n "$1" addr add "$3/24" dev eth0
+  net_step "eth0 up" -n "$1" link set eth0 up
+  net_step "loopback" -n "$1" link set lo up
+}
+host_link "$ns_ds" ds "$ds_ip"
+host_link "$ns_svc" svc "$svc_ip"
+host_link "$ns_agents" agents "$agents_ip"
+
+# --- the processes -------------------------------------------------------------------------
+# start <log name> <namespace> <command...>: in the namespace, in the background, output in
+# $tmp/<log name>.log; `ip netns exec`, `env` and the launcher all exec, so the pid ($last)
+# is the program's own.
+start() {
+  local log="$tmp/$1.log" ns=$2
+  shift 2
+  ip netns exec "$ns" "$@" >"$log" 2>&1 &
+  last=$!
+  pids+=("$last")
+}
+
+# wait_log <log name> <extended regex> <seconds> <pid>: until a line matches; fails at the
+# deadline or when the process ends first.
+wait_log() {
+  local file="$tmp/$1.log" deadline=$((SECONDS + $3))
+  until grep -qE -- "$2" "$file" 2>/dev/null; do
+    alive "$4" || grep -qE -- "$2" "$file" || fail "$1 (pid $4) ended before /$2/"
+    ((SECONDS < deadline)) || fail "no line /$2/ in $1.log within $3 s"
+    sleep "$poll_s"
+  done
+}
+
+# expect_exit <pid> <seconds> <code> <what> [<pid> <name>]...: the process ends within the
+# time, with the code; fails at once if one of the other processes named ends first.
+expect_exit() {
+  local pid=$1 deadline=$((SECONDS + $2)) code=0 expected=$3 what=$4 i watched=("${@:5}")
+  while alive "$pid"; do
+    for ((i = 0; i < ${#watched[@]}; i += 2)); do
+      alive "${watched[i]}" && continue
+      wait "${watched[i]}" && code=0 || code=$?
+      fail "${watched[i + 1]} (pid ${watched[i]}) ended with exit $code while $what ran" \
+        "$( ((code == 139)) && echo "(SIGSEGV; a Discovery Server of Fast DDS 2.9 crashes on" \
+          "TypeObjects of types with a sequence of structs: docs/deploy.md)")"
+    done
+    ((SECONDS < deadline)) || fail "$what (pid $pid) still running after $2 s"
+    sleep "$poll_s"
+  done
+  wait "$pid" || code=$?
+  ((code == expected)) || fail "$what exited $code, expected $expected"
+}
+
+# in_namespace <pid> <namespace> <what>: the process runs in that namespace (call it once the
+# process has logged something: until `ip netns exec` switched, it runs in the host's).
+in_namespace() {
+  local actual
+  actual=$(ip netns identify "$1" 2>/dev/null || true)
+  [[ $actual == "$2" ]] || fail "$3 (pid $1) runs in namespace '$actual', not $2"
+}
+
+started=$SECONDS
+discovery="$ds_ip:$port"
+start discovery "$ns_ds" bash "$launcher" discovery --ip "$ds_ip" --port "$port"
+ds=$last
+wait_log discovery '### Server is running ###' 10 "$ds"
+in_namespace "$ds" "$ns_ds" "the discovery server"
+
+# debug: the registry logs "uav=N: registered"; no periodic summary (deactivate logs one).
+service_args=(--config "$scenario" --log-level debug --summary-period 0)
+start shard-a "$ns_svc" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
+  --shard 1-20 --discovery "$discovery" --udp-only -- "${service_args[@]}"
+shard_a=$last
+start shard-b "$ns_svc" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
+  --shard 21-40 --discovery "$discovery" --udp-only -- "${service_args[@]}"
+shard_b=$last
+wait_log shard-a 'ready: domain=0 ' 30 "$shard_a"
+wait_log shard-b 'ready: domain=0 ' 30 "$shard_b"
+in_namespace "$shard_a" "$ns_svc" "shard A"
+in_namespace "$shard_b" "$ns_svc" "shard B"
+
+start agent "$ns_agents" env SKYLINK_AGENT_BIN="$agent" bash "$launcher" agents \
+  --uavs 1-40 --discovery "$discovery" --udp-only -- \
+  --config "$scenario" --seed-base 1 --policy ucb --timeout-s 30 --out "$tmp/agent"
+agent_pid=$last
+# The launcher's line: `ip netns exec` has entered the namespace (before, the pid is still
+# `ip` in the host's).
+wait_log agent 'skylink-launch: role=agents' 10 "$agent_pid"
+in_namespace "$agent_pid" "$ns_agents" "the agent"
+expect_exit "$agent_pid" 45 0 "the agent" "$ds" "the discovery server" "$shard_a" "shard A" \
+  "$shard_b" "shard B"
+flown=$SECONDS
+
+# --- checks --------------------------------------------------------------------------------
+grep -qE 'ROS_DISCOVERY_SERVER=[0-9.]+:[0-9]+ exec .*--udp-only' "$tmp/agent.log" ||
+  fail "the launcher did not report ROS_DISCOVERY_SERVER and --udp-only for the agent"
+summaries=$(find "$tmp/agent" -mindepth 2 -maxdepth 2 -name summary.json -path '*/uav-*/*' | wc -l)
+((summaries == 40)) || fail "the agent wrote $summaries UAV summaries, expected 40"
+for ((uav = 1; uav <= 40; ++uav)); do
+  grep -qE "^  \"segments\": $segments,?\$" "$tmp/agent/uav-$uav/summary.json" 2>/dev/null ||
+    fail "uav-$uav/summary.json missing or not of $segments segments"
+done
+grep -qE '^  "done": 40,$' "$tmp/agent/fleet.json" || fail "fleet.json: done is not 40"
+grep -qE 'uavs=1-40 policy=ucb: done=40 failed=0;' "$tmp/agent.log" ||
+  fail "the agent's log does not report done=40 failed=0"
+
+# shard_registered <log name>: the uav_ids of its "uav=N: registered" lines, sorted, one a
+# line, repeats kept (a UAV registered twice shows twice).
+shard_registered() {
+  sed -nE 's/.*\] uav=([0-9]+): registered .*/\1/p' "$tmp/$1.log" | sort -n
+}
+[[ $(shard_registered shard-a) == "$(seq 1 20)" ]] ||
+  fail "shard A did not register exactly uavs 1-20 once each: $(shard_registered shard-a | xargs)"
+[[ $(shard_registered shard-b) == "$(seq 21 40)" ]] ||
+  fail "shard B did not register exactly uavs 21-40 once each: $(shard_registered shard-b | xargs)"
+
+for shard in a b; do
+  pid_var=shard_$shard
+  pid=${!pid_var}
+  alive "$pid" || fail "shard ${shard^^} died while the agent flew"
+  kill -TERM "$pid"
+  expect_exit "$pid" 30 0 "shard ${shard^^} after SIGTERM"
+  grep -qE 'finalized: DDS entities deleted' "$tmp/shard-$shard.log" ||
+    fail "shard ${shard^^} did not log its clean shutdown"
+  last_summary=$(grep -E '\] summary: uavs ' "$tmp/shard-$shard.log" | tail -n 1)
+  [[ $last_summary == *"(since start: done=20 expired=0 failed=0)"* ]] ||
+    fail "shard ${shard^^}: expected since start done=20 expired=0 failed=0, got: $last_summary"
+done
+if grep -E '\] \[(error|critical)\]' "$tmp/shard-a.log" "$tmp/shard-b.log"; then
+  fail "a shard logged errors"
+fi
+alive "$ds" || fail "the discovery server died"
+kill -INT "$ds" # fast-discovery-server stops cleanly on SIGINT (SIGTERM just kills it)
+expect_exit "$ds" 10 0 "the discovery server after SIGINT"
+echo "$name: 40 UAVs over 3 hosts in $((flown - started)) s, every UAV by its own shard"
