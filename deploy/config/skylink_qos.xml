@@ -165,11 +165,11 @@
          KEEP_LAST 4: in lock-step at most one KPI per UAV is in flight; 4 leaves room for the
          real-time clock, where a slow agent may fall a few segments behind, while keeping
          the history bounded per UAV.
-         SYNCHRONOUS publish mode: the sample is sent in the writing thread, with no hand-over
-         to Fast DDS's asynchronous sender thread. Measured on the 2-core host with the
-         service and agents (docs/performance.md, "DDS"): 100 + 100 UAVs peaked at ~11,800
-         KPIs/s synchronous against ~8,600 asynchronous, and the agents spent 62 against
-         102 us of CPU per segment; at 1000 UAVs ~9,700 against ~7,400 KPIs/s.
+         SYNCHRONOUS publish mode: the service's workers send the sample themselves, with no
+         hand-over to Fast DDS's sender thread. Measured with skylink-stress on the 2-core
+         host (docs/performance.md, "DDS"), 1000 UAVs over 4 agent processes: ~10,000
+         segments/s with synchronous KPIs and asynchronous commands, against ~6,500 with
+         both asynchronous.
          ================================================================================ -->
     <data_writer profile_name="skylink_link_kpi_writer">
       <topic>
@@ -222,7 +222,10 @@
 
     <!-- ================================================================================
          skylink/speed_command: agent -> service, one sample per UAV and segment: hot path.
-         RELIABLE + VOLATILE + KEEP_LAST, SYNCHRONOUS writer: as for link_kpi.
+         RELIABLE + VOLATILE + KEEP_LAST, as for link_kpi, but an ASYNCHRONOUS writer:
+         agents write their commands from inside the KPI listener, and synchronous writes
+         there stalled whole agent processes for seconds at 1000 UAVs (UAVs expired at a
+         2 s deadline; 0.5-0.7 of the throughput when they did not).
          The reader keeps 8 per UAV rather than 4: commands for one UAV may come from a
          hostile writer too (the service rejects them by writer GUID), and a deeper queue
          makes it harder for such a flood to push the genuine command out before the
@@ -250,7 +253,7 @@
           <kind>VOLATILE</kind>
         </durability>
         <publishMode>
-          <kind>SYNCHRONOUS</kind>
+          <kind>ASYNCHRONOUS</kind>
         </publishMode>
       </qos>
     </data_writer>

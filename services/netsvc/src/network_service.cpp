@@ -216,6 +216,13 @@ void NetworkService::configure() {
 
   try {
     s.worlds = std::make_unique<WorldCache>(s.config.scenario);
+    // The radio map of the scenario's own altitude and link is built (or loaded from the disk
+    // cache) now, not by the first segment: most fleets fly it, and the first UAVs' loops do
+    // not wait for it. Other altitudes come on first use.
+    if (s.config.scenario.radio_map.enabled) {
+      const Scenario& sc = s.config.scenario;
+      s.worlds->get(sc.link.prb_uav, sc.link.target_rate_bps)->radio_map(sc.uav.altitude_m);
+    }
     dds::ParticipantConfig participant_config;
     participant_config.domain_id = service.domain_id;
     participant_config.qos_file = service.qos_file;
