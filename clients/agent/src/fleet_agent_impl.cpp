@@ -10,6 +10,7 @@
 #include "skylink/agent/uav_filter.hpp"
 #include "skylink/agent/uav_ids.hpp"
 #include "skylink/dds/return_code.hpp"
+#include "skylink/dds/take_all.hpp"
 #include "skylink/dds/topic_traits.hpp"
 #include "skylink/dds/writer_identity.hpp"
 
@@ -127,65 +128,64 @@ void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
 // --- the listeners ------------------------------------------------------------------------
 
 void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
-  msg::LinkKpi sample;
-  fdds::SampleInfo info;
-  while (reader.take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-    if (stopping) continue;
-    // Disposals: Fast DDS 2.9 delivers none to a content-filtered reader (the filter rejects
-    // key-only samples); an expiry comes as an EXPIRED status, which is data.
-    if (!info.valid_data) continue;
-    ++kpi_samples;
-    Slot* slot = find(sample.uav_id());
-    if (slot == nullptr) {
-      ++kpi_foreign;
-      continue;
-    }
-    const SegmentKpi kpi = to_segment_kpi(sample);
-    with_slot(*slot, [&](Pending& pending) {
-      slot->last_heard = Clock::now();
-      if (config.on_loop && slot->command_written != Clock::time_point{} &&
-          slot->command_segment == sample.segment_index()) {
-        config.on_loop(sample, slot->last_heard - slot->command_written);
-        slot->command_written = Clock::time_point{};
-      }
-      switch (slot->agent.on_kpi(kpi)) {
-        case KpiOutcome::command:
-          pending.command = slot->agent.next_command();
-          break;
-        case KpiOutcome::done: {
-          const MissionSummary& s = slot->agent.run().summary;
-          agent_logger()->debug(
-              "uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s "
-              "HO={}",
-              slot->agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W, s.disconnected_s,
-              s.handovers);
-          break;
+  dds::take_all<msg::LinkKpi>(
+      reader, [&](const msg::LinkKpi& sample, const fdds::SampleInfo& info) {
+        if (stopping) return;
+        // Disposals carry no data and tell nothing: an expiry comes as an EXPIRED status, which
+        // is data (a DDS-SQL filtered reader never even gets disposes; the uav_id class passes
+        // them).
+        if (!info.valid_data) return;
+        ++kpi_samples;
+        Slot* slot = find(sample.uav_id());
+        if (slot == nullptr) {
+          ++kpi_foreign;
+          return;
         }
-        case KpiOutcome::ignored:
-          ++kpi_ignored;
-          break;
-        case KpiOutcome::failed:
-          break;
-      }
-    });
-  }
+        const SegmentKpi kpi = to_segment_kpi(sample);
+        with_slot(*slot, [&](Pending& pending) {
+          slot->last_heard = Clock::now();
+          if (config.on_loop && slot->command_written != Clock::time_point{} &&
+              slot->command_segment == sample.segment_index()) {
+            config.on_loop(sample, slot->last_heard - slot->command_written);
+            slot->command_written = Clock::time_point{};
+          }
+          switch (slot->agent.on_kpi(kpi)) {
+            case KpiOutcome::command:
+              pending.command = slot->agent.next_command();
+              break;
+            case KpiOutcome::done: {
+              const MissionSummary& s = slot->agent.run().summary;
+              agent_logger()->debug(
+                  "uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s "
+                  "HO={}",
+                  slot->agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W,
+                  s.disconnected_s, s.handovers);
+              break;
+            }
+            case KpiOutcome::ignored:
+              ++kpi_ignored;
+              break;
+            case KpiOutcome::failed:
+              break;
+          }
+        });
+      });
 }
 
 void FleetAgent::Impl::take_statuses(fdds::DataReader& reader) {
-  msg::RegistrationStatus sample;
-  fdds::SampleInfo info;
-  while (reader.take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-    if (stopping) continue;
-    if (!info.valid_data) continue;  // see take_kpis
-    ++status_samples;
-    Slot* slot = find(sample.uav_id());
-    if (slot == nullptr) {
-      ++status_foreign;
-      continue;
-    }
-    const ServiceStatus status = to_service_status(sample);
-    with_slot(*slot, [&](Pending& pending) { handle_status(*slot, status, info, pending); });
-  }
+  dds::take_all<msg::RegistrationStatus>(
+      reader, [&](const msg::RegistrationStatus& sample, const fdds::SampleInfo& info) {
+        if (stopping) return;
+        if (!info.valid_data) return;  // see take_kpis
+        ++status_samples;
+        Slot* slot = find(sample.uav_id());
+        if (slot == nullptr) {
+          ++status_foreign;
+          return;
+        }
+        const ServiceStatus status = to_service_status(sample);
+        with_slot(*slot, [&](Pending& pending) { handle_status(*slot, status, info, pending); });
+      });
 }
 
 void FleetAgent::Impl::handle_status(Slot& slot, const ServiceStatus& status,

@@ -15,6 +15,7 @@
 #include <limits>
 #include <string>
 
+#include "skylink/dds/take_all.hpp"
 #include "skylink/dds/writer_identity.hpp"
 #include "skylink/netsvc/loggers.hpp"
 
@@ -30,13 +31,12 @@ class SampleListener final : public eprosima::fastdds::dds::DataReaderListener {
       : topic_(std::move(topic)), handler_(std::move(handler)) {}
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    T sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      // Disposals and unregistrations of the agents' instances carry no data: nothing to do.
-      if (info.valid_data) handler_(sample, dds::writer_guid(info), Clock::now());
-    }
+    dds::take_all<T>(*reader,
+                     [this](const T& sample, const eprosima::fastdds::dds::SampleInfo& info) {
+                       // Disposals and unregistrations of the agents' instances carry no data:
+                       // nothing to do.
+                       if (info.valid_data) handler_(sample, dds::writer_guid(info), Clock::now());
+                     });
   }
 
   void on_subscription_matched(

@@ -1,0 +1,38 @@
+// Takes every sample a reader holds, in batches, and hands each to a function.
+//
+// Why not take_next_sample in a loop: on a keyed reader Fast DDS 2.9 looks for the next
+// sample by walking the instances from the first one on every call, so emptying a reader
+// with one sample in each of N instances costs O(N^2). With 10,000 UAVs that walk dominated
+// the service's CPU. take() with a batch walks the instances once per batch.
+#pragma once
+
+#include <cstdint>
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+namespace skylink::dds {
+
+inline constexpr std::int32_t kTakeBatch = 512;
+
+// f(const T& sample, const SampleInfo& info) for each sample, valid data or not. The loan is
+// returned even if f throws.
+template <class T, class F>
+void take_all(eprosima::fastdds::dds::DataReader& reader, F&& f, std::int32_t batch = kTakeBatch) {
+  namespace fdds = eprosima::fastdds::dds;
+  fdds::LoanableSequence<T> data;
+  fdds::SampleInfoSeq infos;
+  while (reader.take(data, infos, batch) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    struct Loan {
+      fdds::DataReader& reader;
+      fdds::LoanableSequence<T>& data;
+      fdds::SampleInfoSeq& infos;
+      ~Loan() { reader.return_loan(data, infos); }
+    } loan{reader, data, infos};
+    for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      f(static_cast<const T&>(data[i]), static_cast<const fdds::SampleInfo&>(infos[i]));
+    }
+  }
+}
+
+}  // namespace skylink::dds
