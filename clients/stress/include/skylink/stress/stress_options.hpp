@@ -26,7 +26,7 @@ struct StressOptions {
   std::string qos_file;      // Fast DDS profiles for the service and the agents; "" = embedded
   std::uint32_t domain = 0;  // 0 = derived from the process id
   std::uint32_t service_workers = 0;  // --workers of the service; 0 = its default
-  double command_deadline_s = 2.0;    // the service's; faulty UAVs expire after it
+  double command_deadline_s = 10.0;   // the service's (its default); faulty UAVs expire after it
   std::uint32_t first_uav_id = 1;
   // Internal: set by the coordinator for an agent process.
   int worker_index = -1;  // 0..procs-1 healthy, procs = the faulty process
