@@ -3,7 +3,8 @@
 // Why not take_next_sample in a loop: on a keyed reader Fast DDS 2.9 looks for the next
 // sample by walking the instances from the first one on every call, so emptying a reader
 // with one sample in each of N instances costs O(N^2). With 10,000 UAVs that walk dominated
-// the service's CPU. take() with a batch walks the instances once per batch.
+// the service's CPU. take() with a batch walks the instances once per batch, and a short
+// batch ends the loop without the extra walk that only reports NO_DATA.
 #pragma once
 
 #include <cstdint>
@@ -29,9 +30,13 @@ void take_all(eprosima::fastdds::dds::DataReader& reader, F&& f, std::int32_t ba
       fdds::SampleInfoSeq& infos;
       ~Loan() { reader.return_loan(data, infos); }
     } loan{reader, data, infos};
-    for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+    const fdds::LoanableCollection::size_type taken = infos.length();
+    for (fdds::LoanableCollection::size_type i = 0; i < taken; ++i) {
       f(static_cast<const T&>(data[i]), static_cast<const fdds::SampleInfo&>(infos[i]));
     }
+    // A short batch emptied the reader: no second walk just to hear NO_DATA. A sample that
+    // arrives meanwhile calls the listener again.
+    if (taken < static_cast<fdds::LoanableCollection::size_type>(batch)) break;
   }
 }
 
