@@ -14,7 +14,8 @@ endfunction()
 
 # Tests mirror the code: tests/core/<module> for core/src/<module>, and so on.
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/* ${CMAKE_CURRENT_SOURCE_DIR}/cli
-     ${CMAKE_CURRENT_SOURCE_DIR}/dds ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/netns)
+     ${CMAKE_CURRENT_SOURCE_DIR}/dds ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/netns
+     ${CMAKE_CURRENT_SOURCE_DIR}/stress)
 foreach(dir ${test_dirs})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
