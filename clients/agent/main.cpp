@@ -1,16 +1,13 @@
 // skylink-agent: one process flying one or many UAVs against skylink-netsvc over DDS.
 // SIGINT/SIGTERM stop it cleanly: what is finished is written, the exit code is 128 + signal.
-#include <pthread.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
-#include <csignal>
-#include <cstdlib>
 #include <mutex>
-#include <thread>
 
 #include "skylink/agent/agent_app.hpp"
+#include "skylink/client/stop_signals.hpp"
 
 namespace {
 
@@ -18,28 +15,14 @@ std::mutex g_fleet_mutex;  // guards g_fleet: stop() never races the fleet's des
 skylink::agent::FleetAgent* g_fleet = nullptr;
 std::atomic<int> g_signal{0};
 
-// SIGINT and SIGTERM are blocked in every thread and taken here with sigwait, so stop() runs
-// in a normal thread, not in a signal handler. A second signal ends the process at once.
-void wait_for_signals(sigset_t set) {
-  int sig = 0;
-  if (sigwait(&set, &sig) != 0) return;
-  {
-    const std::lock_guard lock(g_fleet_mutex);
-    g_signal = sig;
-    if (g_fleet != nullptr) g_fleet->stop(sig);
-  }
-  if (sigwait(&set, &sig) == 0) std::_Exit(128 + sig);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);  // before any thread exists, so all inherit it
-  std::thread(wait_for_signals, set).detach();
+  skylink::client::take_stop_signals([](int sig) {
+    const std::lock_guard lock(g_fleet_mutex);
+    g_signal = sig;
+    if (g_fleet != nullptr) g_fleet->stop(sig);
+  });
 
   auto logger = spdlog::stderr_color_mt("agent");
   spdlog::set_default_logger(logger);

@@ -4,8 +4,9 @@ add_library(skylink_client_common STATIC
   src/progress_bar.cpp
   src/mission_outputs.cpp
   src/output_files.cpp
-  src/scenario_arg.cpp)
+  src/scenario_arg.cpp
+  src/stop_signals.cpp)
 target_include_directories(skylink_client_common PUBLIC include)
 target_link_libraries(skylink_client_common
-  PUBLIC skylink_core nlohmann_json::nlohmann_json spdlog::spdlog
+  PUBLIC skylink_core nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads
   PRIVATE skylink_warnings)

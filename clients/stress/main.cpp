@@ -5,15 +5,13 @@
 // the CPU and memory of the service and the agents (docs/performance.md).
 //   skylink-stress --uavs 1000 --procs 4
 //   skylink-stress --uavs 1000 --procs 4 --clock realtime --time-scale 0.2 --plot
-#include <pthread.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
-#include <thread>
 
+#include "skylink/client/stop_signals.hpp"
 #include "skylink/common/field_error.hpp"
 #include "skylink/stress/coordinator.hpp"
 #include "skylink/stress/workers.hpp"
@@ -21,13 +19,6 @@
 namespace {
 
 std::atomic<int> g_signal{0};
-
-// SIGINT/SIGTERM are blocked everywhere and taken here, so that the run stops in order.
-void wait_for_signals(sigset_t set) {
-  int sig = 0;
-  if (sigwait(&set, &sig) == 0) g_signal = sig;
-  if (sigwait(&set, &sig) == 0) std::_Exit(128 + sig);
-}
 
 void add_options(CLI::App& app, skylink::stress::StressOptions& o, std::int64_t& t0_ns) {
   app.add_option("--uavs", o.uavs, "UAVs in all")->capture_default_str();
@@ -66,12 +57,7 @@ void add_options(CLI::App& app, skylink::stress::StressOptions& o, std::int64_t&
 }  // namespace
 
 int main(int argc, char** argv) {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);  // before any thread exists, so all inherit it
-  std::thread(wait_for_signals, set).detach();
+  skylink::client::take_stop_signals([](int sig) { g_signal = sig; });
 
   auto logger = spdlog::stderr_color_mt("stress");
   spdlog::set_default_logger(logger);
