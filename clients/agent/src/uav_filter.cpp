@@ -17,9 +17,7 @@ UavFilter make_uav_filter(const std::vector<std::uint32_t>& ascending_ids,
     filter.exact = false;
     return filter;
   }
-  for (const UavIdRange& run : runs) {
-    filter.parameters.push_back(dds::format_uav_id_range({run.first, run.last}));
-  }
+  filter.parameters = dds::uav_id_filter_parameters(runs);
   return filter;
 }
 

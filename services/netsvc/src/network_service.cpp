@@ -124,21 +124,24 @@ struct NetworkService::Impl {
     // A shard reads only its own uav_ids' registrations and commands; the agents need no
     // change, and the writers of the agents filter for the shard (uav_id_filter.hpp).
     const std::string& shard = config.service.shard_uav_ids;
+    const std::vector<std::string> shard_parameters =
+        shard.empty() ? std::vector<std::string>{}
+                      : dds::uav_id_filter_parameters(dds::parse_uav_id_ranges(shard));
+    const auto shard_topic = [&](dds::TopicId id, const char* topic) {
+      return &participant->create_filtered_topic(id, std::string(topic) + "/shard",
+                                                 dds::kUavIdFilterExpression, shard_parameters,
+                                                 dds::kUavIdFilterClass);
+    };
     if (!shard.empty()) {
-      const std::vector<std::string> parameters =
-          dds::uav_id_filter_parameters(dds::parse_uav_id_ranges(shard));
-      registration_options.filtered_topic = &participant->create_filtered_topic(
-          dds::TopicId::registration, std::string(dds::kRegistrationTopic) + "/shard",
-          dds::kUavIdFilterExpression, parameters, dds::kUavIdFilterClass);
+      registration_options.filtered_topic =
+          shard_topic(dds::TopicId::registration, dds::kRegistrationTopic);
     }
     registration_reader =
         &participant->create_reader(dds::TopicId::registration, registration_options);
     dds::ReaderOptions command_options = registration_options;
     if (!shard.empty()) {
-      command_options.filtered_topic = &participant->create_filtered_topic(
-          dds::TopicId::speed_command, std::string(dds::kSpeedCommandTopic) + "/shard",
-          dds::kUavIdFilterExpression,
-          dds::uav_id_filter_parameters(dds::parse_uav_id_ranges(shard)), dds::kUavIdFilterClass);
+      command_options.filtered_topic =
+          shard_topic(dds::TopicId::speed_command, dds::kSpeedCommandTopic);
     }
     command_options.listener = &command_listener;
     // KEEP_ALL within the profile's limits (8 per UAV): Fast DDS may queue several samples of

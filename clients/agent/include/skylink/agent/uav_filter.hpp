@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "skylink/dds/uav_id_filter.hpp"
+
 namespace skylink::agent {
 
 // Fast DDS 2.9 carries at most 100 expression parameters (ContentFilterProperty
 // AllocationConfiguration::expression_parameters, on both sides of a match).
-inline constexpr std::size_t kMaxFilterParameters = 100;
+inline constexpr std::size_t kMaxFilterParameters = dds::kMaxUavIdRanges;
 
 struct UavFilter {
   std::string filter_class;             // kUavIdFilterClass

@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "skylink/dds/uav_id_filter.hpp"
+
 namespace skylink::agent {
 
 // The QoS profiles size every endpoint for 10,000 UAV instances (deploy/config/skylink_qos.xml);
 // one process hosts at most that many.
 inline constexpr std::size_t kMaxUavsPerProcess = 10'000;
 
-struct UavIdRange {
-  std::uint32_t first = 0;
-  std::uint32_t last = 0;  // inclusive
-};
+// An inclusive run of ids: the same type as the uav_id filter's ranges.
+using UavIdRange = dds::UavIdRange;
 
 // Parses a comma-separated list of ids and inclusive ranges "a-b" (a <= b) of uint32 ids into
 // the ascending list of ids. Throws InputError naming `field`, the offending item and what is
