@@ -15,6 +15,7 @@ add_library(skylink_dds_common STATIC
   src/qos_profiles.cpp
   src/registration_translation.cpp
   src/return_code.cpp
+  src/thread_id_cache.cpp
   src/uav_id_filter.cpp
   src/writer_identity.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_qos_xml.cpp)

@@ -21,6 +21,7 @@ skylink_add_test(dds_durability_test durability_test.cpp LIBS skylink_dds_test_s
 skylink_add_test(dds_filter_test content_filter_test.cpp LIBS skylink_dds_test_support)
 skylink_add_test(dds_uav_id_filter_test uav_id_filter_test.cpp LIBS skylink_dds_test_support)
 skylink_add_test(dds_identity_test writer_identity_test.cpp LIBS skylink_dds_test_support)
+skylink_add_test(dds_thread_id_cache_test thread_id_cache_test.cpp LIBS skylink_dds_test_support)
 skylink_add_test(dds_translation_test registration_translation_test.cpp
                  LIBS skylink_dds_test_support)
 add_subdirectory(netsvc)

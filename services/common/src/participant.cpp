@@ -12,6 +12,7 @@
 #include "skylink/commandTypeObject.h"
 #include "skylink/dds/dds_logger.hpp"
 #include "skylink/dds/return_code.hpp"
+#include "skylink/dds/thread_id_cache.hpp"
 #include "skylink/dds/topic_traits.hpp"
 #include "skylink/dds/uav_id_filter.hpp"
 #include "skylink/kpiTypeObject.h"
@@ -129,8 +130,10 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
     delete_all();
     throw;
   }
-  dds_logger()->debug("domain={} name={}: participant created, QoS from {}", config_.domain_id,
-                      config_.name, config_.qos_file.empty() ? "embedded" : config_.qos_file);
+  dds_logger()->debug("domain={} name={}: participant created, QoS from {}, gettid cache {}",
+                      config_.domain_id, config_.name,
+                      config_.qos_file.empty() ? "embedded" : config_.qos_file,
+                      thread_id_cache_enabled() ? "on" : "off");
 }
 
 Participant::~Participant() {
