@@ -7,6 +7,7 @@ add_library(skylink_agent STATIC
   src/dds_translation.cpp
   src/fleet_agent.cpp
   src/fleet_agent_impl.cpp
+  src/command_outbox.cpp
   src/fleet_outputs.cpp
   src/fleet_report.cpp
   src/fleet_report_plot.cpp

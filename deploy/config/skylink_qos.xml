@@ -222,10 +222,11 @@
 
     <!-- ================================================================================
          skylink/speed_command: agent -> service, one sample per UAV and segment: hot path.
-         RELIABLE + VOLATILE + KEEP_LAST, as for link_kpi, but an ASYNCHRONOUS writer:
-         agents write their commands from inside the KPI listener, and synchronous writes
-         there stalled whole agent processes for seconds at 1000 UAVs (UAVs expired at a
-         2 s deadline; 0.5-0.7 of the throughput when they did not).
+         RELIABLE + VOLATILE + KEEP_LAST and a SYNCHRONOUS writer, as for link_kpi. Write
+         from a thread of your own, not from inside a listener: skylink-agent queues its
+         commands for one sender thread. A synchronous write inside the KPI listener stalled
+         whole agent processes for seconds at 1000 UAVs, and an ASYNCHRONOUS writer's
+         flow-controller thread took more than half of an agent process's CPU.
          The reader keeps 8 per UAV rather than 4: commands for one UAV may come from a
          hostile writer too (the service rejects them by writer GUID), and a deeper queue
          makes it harder for such a flood to push the genuine command out before the
@@ -253,7 +254,7 @@
           <kind>VOLATILE</kind>
         </durability>
         <publishMode>
-          <kind>ASYNCHRONOUS</kind>
+          <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
     </data_writer>

@@ -47,7 +47,7 @@ const ExpectedQos kExpected[] = {
     {TopicId::link_kpi, fdds::VOLATILE_DURABILITY_QOS, 4, 4, fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::ASYNCHRONOUS_PUBLISH_MODE,
+    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
 };

@@ -99,16 +99,7 @@ void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
       slot.command_segment = command.segment_index();
       slot.command_written = Clock::now();
     }
-    const ReturnCode rc = command_writer->write(&command, fdds::HANDLE_NIL);
-    if (rc == ReturnCode::RETCODE_OK) {
-      ++commands;
-    } else {
-      with_slot(slot, [&](Pending&) {
-        slot.agent.fail(FailureKind::internal, "writing the SpeedCommand of segment " +
-                                                   std::to_string(pending.command->segment_index) +
-                                                   ": " + dds::return_code_name(rc));
-      });
-    }
+    outbox.post(std::move(command));
   }
   if (pending.dispose) {
     msg::Registration key;
@@ -123,6 +114,26 @@ void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
     ++terminal;
     notify();
   }
+}
+
+// In the outbox's sender thread.
+bool FleetAgent::Impl::write_command(const msg::SpeedCommand& command) {
+  // write() takes a non-const pointer but only reads the sample.
+  last_command_error =
+      command_writer->write(const_cast<msg::SpeedCommand*>(&command), fdds::HANDLE_NIL);
+  if (last_command_error != ReturnCode::RETCODE_OK) return false;
+  ++commands;
+  return true;
+}
+
+void FleetAgent::Impl::command_failed(const msg::SpeedCommand& command) {
+  Slot* slot = find(command.uav_id());
+  if (slot == nullptr) return;
+  with_slot(*slot, [&](Pending&) {
+    slot->agent.fail(FailureKind::internal, "writing the SpeedCommand of segment " +
+                                                std::to_string(command.segment_index()) + ": " +
+                                                dds::return_code_name(last_command_error));
+  });
 }
 
 // --- the listeners ------------------------------------------------------------------------

@@ -16,6 +16,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "command_outbox.hpp"
 #include "skylink/agent/fleet_agent.hpp"
 #include "skylink/agent/service_samples.hpp"
 #include "skylink/dds/writer_identity.hpp"
@@ -50,7 +51,12 @@ struct Slot {
 
 struct FleetAgent::Impl {
   Impl(const AgentProfile& p, FleetConfig c);
-  ~Impl() { participant.reset(); }  // entities first: listeners and slots outlive them
+  // The sender first (no write after this), then the entities: listeners and slots outlive
+  // them.
+  ~Impl() {
+    outbox.stop();
+    participant.reset();
+  }
 
   Slot* find(std::uint32_t uav_id) const {
     const auto it = by_id.find(uav_id);
@@ -76,6 +82,8 @@ struct FleetAgent::Impl {
   template <class Step>
   void with_slot(Slot& slot, Step&& step);
   void complete(Slot& slot, const Pending& pending);
+  bool write_command(const msg::SpeedCommand& command);
+  void command_failed(const msg::SpeedCommand& command);
 
   void take_kpis(fdds::DataReader& reader);
   void take_statuses(fdds::DataReader& reader);
@@ -126,6 +134,11 @@ struct FleetAgent::Impl {
 
   std::mutex matched_mutex;
   std::multiset<rtps::GuidPrefix_t> matched_prefixes;  // participants reading our commands
+
+  // Every SpeedCommand goes out through it; alive whenever a listener can run.
+  CommandOutbox outbox{[this](const msg::SpeedCommand& c) { return write_command(c); },
+                       [this](const msg::SpeedCommand& c) { command_failed(c); }};
+  ReturnCode last_command_error = ReturnCode::RETCODE_OK;  // the sender thread's only
 
   KpiListener kpi_listener{*this};
   StatusListener status_listener{*this};

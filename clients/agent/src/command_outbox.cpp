@@ -1,0 +1,52 @@
+#include "command_outbox.hpp"
+
+#include <utility>
+
+namespace skylink::agent {
+
+CommandOutbox::CommandOutbox(Write write, OnFailure on_failure)
+    : write_(std::move(write)), on_failure_(std::move(on_failure)), sender_([this] { run(); }) {}
+
+void CommandOutbox::post(msg::SpeedCommand command) {
+  {
+    const std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    queue_.push_back(std::move(command));
+  }
+  cv_.notify_one();
+}
+
+void CommandOutbox::stop() {
+  {
+    const std::lock_guard lock(mutex_);
+    if (stopping_ && !sender_.joinable()) return;
+    stopping_ = true;
+  }
+  cv_.notify_one();
+  if (sender_.joinable()) sender_.join();
+}
+
+std::uint64_t CommandOutbox::batches() const {
+  const std::lock_guard lock(mutex_);
+  return batches_;
+}
+
+void CommandOutbox::run() {
+  std::vector<msg::SpeedCommand> batch;
+  for (;;) {
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, and everything queued is written
+      batch.swap(queue_);
+      ++batches_;
+    }
+    // Outside the lock: the listeners keep queueing while this batch goes out.
+    for (const msg::SpeedCommand& command : batch) {
+      if (!write_(command)) on_failure_(command);
+    }
+    batch.clear();
+  }
+}
+
+}  // namespace skylink::agent

@@ -1,0 +1,51 @@
+// The agent's SpeedCommands leave through one sender thread of their own. The KPI listener
+// (a Fast DDS receive thread) only queues a command; the sender takes everything queued and
+// writes it. So no DDS write runs inside a listener: a synchronous write there can wait for
+// acknowledgements that only that same receive thread would process, and a Fast DDS
+// asynchronous writer costs a flow-controller thread that perf showed to take more than half
+// of an agent process's CPU at 2,500 UAVs per process.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "skylink/command.h"
+
+namespace skylink::agent {
+
+class CommandOutbox {
+ public:
+  // Writes one command; false if it failed (the outbox then calls on_failure).
+  using Write = std::function<bool(const msg::SpeedCommand&)>;
+  using OnFailure = std::function<void(const msg::SpeedCommand&)>;
+
+  CommandOutbox(Write write, OnFailure on_failure);
+  ~CommandOutbox() { stop(); }
+  CommandOutbox(const CommandOutbox&) = delete;
+  CommandOutbox& operator=(const CommandOutbox&) = delete;
+
+  // Queues a command for the sender thread; dropped once stop() has begun.
+  void post(msg::SpeedCommand command);
+  // Writes what is queued, then joins the sender. Idempotent.
+  void stop();
+
+  std::uint64_t batches() const;  // sender wake-ups that found commands (for the log)
+
+ private:
+  void run();
+
+  Write write_;
+  OnFailure on_failure_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<msg::SpeedCommand> queue_;
+  bool stopping_ = false;
+  std::uint64_t batches_ = 0;
+  std::thread sender_;
+};
+
+}  // namespace skylink::agent
