@@ -1,7 +1,9 @@
 #include "skylink/radiomap/radio_map.hpp"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -73,8 +75,8 @@ std::string radio_map_key(const Scenario& scenario, const Cells& cells, double h
 }
 
 std::shared_ptr<const RadioMap> load_or_build_radio_map(const Scenario& scenario,
-                                                         const LinkModel& model,
-                                                         double height_m, unsigned threads) {
+                                                        const LinkModel& model, double height_m,
+                                                        unsigned threads) {
   const GridSpec spec = radio_map_spec(scenario, height_m);
   const std::string dir = radio_map_cache_dir(scenario.radio_map);
   std::string path;
@@ -109,7 +111,11 @@ std::shared_ptr<const RadioMap> load_or_build_radio_map(const Scenario& scenario
   if (!path.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    const std::string tmp = path + ".tmp";
+    // A name of this writer's own: two processes building the same map (two service shards
+    // on one host) must not write into one temporary file.
+    static std::atomic<unsigned> writes{0};
+    const std::string tmp =
+        path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(writes++);
     std::ofstream out(tmp, std::ios::binary);
     const std::uint64_t count = map->grid().points.size();
     out.write(kMagic, sizeof kMagic);
@@ -122,7 +128,10 @@ std::shared_ptr<const RadioMap> load_or_build_radio_map(const Scenario& scenario
       std::filesystem::rename(tmp, path, ec);  // atomic: readers never see a partial file
       if (!ec) spdlog::info("radiomap: cached to {}", path);
     }
-    if (!out || ec) spdlog::warn("radiomap: could not write cache file {}", path);
+    if (!out || ec) {
+      spdlog::warn("radiomap: could not write cache file {}", path);
+      std::filesystem::remove(tmp, ec);
+    }
   }
   return map;
 }
@@ -145,7 +154,8 @@ LinkState RadioMapSampler::sample(std::size_t index, const Position3& p,
     const GridPoint& b = grid.at(i + 1, j);
     const GridPoint& c = grid.at(i, j + 1);
     const GridPoint& d = grid.at(i + 1, j + 1);
-    const bool same_cell = a.serving == b.serving && a.serving == c.serving && a.serving == d.serving;
+    const bool same_cell =
+        a.serving == b.serving && a.serving == c.serving && a.serving == d.serving;
     const bool same_link = a.disconnected == b.disconnected && a.disconnected == c.disconnected &&
                            a.disconnected == d.disconnected;
     // With hysteresis the serving cell depends on the previous one: only where the corners'
