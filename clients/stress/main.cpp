@@ -1,10 +1,12 @@
-// skylink-stress: a load generator that looks like a real fleet. It starts skylink-netsvc and
-// --procs agent processes on this host (a pid-derived DDS domain, the default transports),
+// skylink-stress: a load generator that looks like a real fleet. It starts skylink-netsvc (or
+// --shards of them, each serving a contiguous share of the uav_ids) and --procs agent
+// processes on this host (a pid-derived DDS domain, the default transports or --udp-only),
 // flies --uavs UAVs to the end of their --max-segments missions or for --duration-s, and
 // reports registrations, KPIs lost / duplicated / out of order, loop latency, throughput, and
 // the CPU and memory of the service and the agents (docs/performance.md).
 //   skylink-stress --uavs 1000 --procs 4
 //   skylink-stress --uavs 1000 --procs 4 --clock realtime --time-scale 0.2 --plot
+//   skylink-stress --uavs 2000 --procs 4 --shards 2 --udp-only
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -50,6 +52,12 @@ void add_options(CLI::App& app, skylink::stress::StressOptions& o, std::int64_t&
                  "The service's segment workers (default: its own, one per core)");
   app.add_option("--domain", o.domain, "DDS domain (default: derived from the process id)");
   app.add_option("--first-uav-id", o.first_uav_id, "The smallest uav_id")->capture_default_str();
+  app.add_option("--shards", o.shards,
+                 "skylink-netsvc processes, each serving an even, contiguous share of the "
+                 "uav_ids (--shard); shard i gets SKYLINK_STRESS_SHARD=i in its environment")
+      ->capture_default_str();
+  app.add_flag("--udp-only", o.udp_only,
+               "UDPv4 only, no shared memory, for the service(s) and the agents (default: both)");
   app.add_option("--worker", o.worker_index, "(internal) run agent process N")->group("");
   app.add_option("--t0-ns", t0_ns, "(internal) the run's start, steady clock")->group("");
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "skylink/dds/domain_id.hpp"
@@ -28,7 +29,9 @@ std::string number(double v) {
   return fmt::format("{}", v);
 }
 
-std::vector<std::string> service_argv(const StressOptions& o, const std::string& binary) {
+// Shard `ids` of `shards`: K = 1 serves every uav_id (no --shard), as a single service does.
+std::vector<std::string> service_argv(const StressOptions& o, const std::string& binary,
+                                      const UavRange& ids) {
   std::vector<std::string> a = {binary,
                                 "--domain",
                                 std::to_string(o.domain),
@@ -39,9 +42,11 @@ std::vector<std::string> service_argv(const StressOptions& o, const std::string&
                                 "--command-deadline",
                                 number(o.command_deadline_s),
                                 "--max-uavs",
-                                std::to_string(o.uavs),
+                                std::to_string(ids.size()),
                                 "--summary-period",
                                 "1"};
+  if (o.shards > 1) a.insert(a.end(), {"--shard", fmt::format("{}-{}", ids.first, ids.last)});
+  if (o.udp_only) a.emplace_back("--udp-only");
   if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
   if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
   if (o.service_workers > 0) a.insert(a.end(), {"--workers", std::to_string(o.service_workers)});
@@ -79,7 +84,15 @@ std::vector<std::string> worker_argv(const StressOptions& o, const std::string& 
                                 o.out};
   if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
   if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
+  if (o.udp_only) a.emplace_back("--udp-only");
   return a;
+}
+
+// "skylink-netsvc", or with several shards "skylink-netsvc shard <i> (uav_ids a-b)".
+std::string service_name(const StressOptions& o, std::uint32_t index) {
+  if (o.shards == 1) return "skylink-netsvc";
+  const UavRange ids = shard_range(o, index);
+  return fmt::format("skylink-netsvc shard {} (uav_ids {}-{})", index, ids.first, ids.last);
 }
 
 // Builds (or loads from the disk cache) the radio map of the missions' altitude, so that the
@@ -117,20 +130,44 @@ int run_coordinator(StressOptions o, const std::string& self_path,
   fs::create_directories(o.out);
   for (const auto& entry : fs::directory_iterator(o.out)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("worker-", 0) == 0 || name.rfind("loops-", 0) == 0) fs::remove(entry.path());
+    if (name.rfind("worker-", 0) == 0 || name.rfind("loops-", 0) == 0 ||
+        name.rfind("netsvc-", 0) == 0) {
+      fs::remove(entry.path());  // a former run's (netsvc-<i>.log: of one with more shards)
+    }
   }
   const std::string service_bin = find_service_binary(o, self_path);
   warm_radio_map(o);
 
-  const std::string service_log = o.out + "/netsvc.log";
-  ChildProcess service(service_argv(o, service_bin), service_log);
-  if (!wait_for_text(service_log, "ready: domain=", service, kServiceReadyLimit)) {
-    spdlog::error("skylink-netsvc did not get ready (see {})", service_log);
-    return kExitCannotRun;
+  // The shards: each one's ids, log and process; all started, then each waited for.
+  std::vector<ShardRun> shards(o.shards);
+  std::vector<std::unique_ptr<ChildProcess>> services;
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    ShardRun& shard = shards[i];
+    shard.ids = shard_range(o, i);
+    shard.log = o.shards == 1 ? o.out + "/netsvc.log" : fmt::format("{}/netsvc-{}.log", o.out, i);
+    services.push_back(std::make_unique<ChildProcess>(
+        service_argv(o, service_bin, shard.ids), shard.log,
+        std::vector<std::string>{fmt::format("SKYLINK_STRESS_SHARD={}", i)}));
+    shard.pid = services.back()->pid();
   }
-  const ProcessUsage idle = process_usage(service.pid()).value_or(ProcessUsage{});
-  spdlog::info("service pid {} ready on domain {}, idle RSS {:.1f} MiB", service.pid(), o.domain,
-               idle.rss_kib / 1024.0);
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    if (!wait_for_text(shards[i].log, "ready: domain=", *services[i], kServiceReadyLimit)) {
+      spdlog::error("{} did not get ready (see {})", service_name(o, i), shards[i].log);
+      return kExitCannotRun;
+    }
+  }
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    ShardRun& shard = shards[i];
+    shard.idle = process_usage(shard.pid).value_or(ProcessUsage{});
+    if (o.shards == 1) {
+      spdlog::info("service pid {} ready on domain {}, idle RSS {:.1f} MiB", shard.pid, o.domain,
+                   shard.idle.rss_kib / 1024.0);
+    } else {
+      spdlog::info(
+          "service shard {} (uav_ids {}-{}) pid {} ready on domain {}, idle RSS {:.1f} MiB", i,
+          shard.ids.first, shard.ids.last, shard.pid, o.domain, shard.idle.rss_kib / 1024.0);
+    }
+  }
 
   const auto run_start = Clock::now();
   const FleetSplit split = split_fleet(o);
@@ -160,9 +197,21 @@ int run_coordinator(StressOptions o, const std::string& self_path,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  const ProcessUsage end = process_usage(service.pid()).value_or(ProcessUsage{});
-  const int service_exit = service.stop(kStopGrace);
-  if (service_exit != 0) spdlog::warn("skylink-netsvc exited with {}", service_exit);
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    shards[i].end = process_usage(shards[i].pid).value_or(ProcessUsage{});
+  }
+  // SIGTERM to every shard at once, then each gets the grace (from then) before SIGKILL.
+  for (auto& service : services) service->signal(SIGTERM);
+  const auto stop_deadline = Clock::now() + kStopGrace;
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    const auto left = std::max(Clock::duration::zero(), stop_deadline - Clock::now());
+    std::optional<int> code =
+        services[i]->wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(left));
+    shards[i].exit_code = code ? *code : services[i]->stop(std::chrono::milliseconds(0));
+    if (shards[i].exit_code != 0) {
+      spdlog::warn("{} exited with {}", service_name(o, i), shards[i].exit_code);
+    }
+  }
 
   std::vector<WorkerResult> results;
   std::vector<LoopRecord> loops;
@@ -178,11 +227,14 @@ int run_coordinator(StressOptions o, const std::string& self_path,
     const auto part = read_loop_records(fmt::format("{}/loops-{}.bin", o.out, i));
     loops.insert(loops.end(), part.begin(), part.end());
   }
-  StressReport report = build_report(o, results, std::move(loops), idle, end, service_log);
+  StressReport report = build_report(o, results, std::move(loops), shards);
   report.domain = o.domain;
   if (missing) report.problems.push_back("an agent process wrote no result");
-  if (service_exit != 0) {
-    report.problems.push_back(fmt::format("skylink-netsvc exited with {}", service_exit));
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    if (shards[i].exit_code != 0) {
+      report.problems.push_back(
+          fmt::format("{} exited with {}", service_name(o, i), shards[i].exit_code));
+    }
   }
   write_report_files(report, o.out, o.plot);
   std::fputs(format_report(report).c_str(), stdout);

@@ -53,6 +53,7 @@ class FaultyFleet final : public fdds::DataReaderListener {
     dds::ParticipantConfig pc;
     pc.domain_id = o.domain;
     pc.qos_file = o.qos_file;
+    pc.overrides.udp_only = o.udp_only;
     pc.name = "skylink-stress-faulty";
     participant_ = std::make_unique<dds::Participant>(pc);
     // Writers first: a listener may answer as soon as a reader exists.

@@ -46,6 +46,10 @@ FieldErrors validate_stress_options(const StressOptions& o) {
   check(e, o.first_uav_id >= 1 && std::uint64_t{o.first_uav_id} + o.uavs - 1 <= 0xFFFF'FFFFULL,
         "--first-uav-id", std::to_string(o.first_uav_id),
         "[1, 2^32 - uavs] (the ids must fit uint32)");
+  check(e, o.shards >= 1 && o.shards <= kMaxShards, "--shards", std::to_string(o.shards),
+        fmt::format("[1, {}]", kMaxShards));
+  check(e, o.uavs < 1 || o.shards <= o.uavs, "--shards", std::to_string(o.shards),
+        fmt::format("at most the {} UAVs (--uavs): every shard serves one or more", o.uavs));
   if (o.out.empty()) e.push_back({"--out", "", "an output folder"});
   const FleetSplit split = split_fleet(o);
   check(e, o.uavs < 1 || split.healthy >= o.procs, "--procs", std::to_string(o.procs),
@@ -71,6 +75,14 @@ std::uint32_t FleetSplit::last(const StressOptions& o, int index) const {
   if (index >= static_cast<int>(o.procs)) return o.first_uav_id + healthy + faulty - 1;
   const std::uint64_t i = static_cast<std::uint64_t>(index) + 1;
   return o.first_uav_id + static_cast<std::uint32_t>(i * healthy / o.procs) - 1;
+}
+
+UavRange shard_range(const StressOptions& o, std::uint32_t index) {
+  const std::uint64_t k = o.shards;
+  const auto boundary = [&](std::uint64_t i) {
+    return o.first_uav_id + static_cast<std::uint32_t>(i * o.uavs / k);
+  };
+  return {boundary(index), boundary(std::uint64_t{index} + 1) - 1};
 }
 
 }  // namespace skylink::stress

@@ -50,6 +50,28 @@ nlohmann::json to_json(const ProcessUsage& u) {
   return {{"cpu_s", u.cpu_s}, {"rss_kib", u.rss_kib}, {"peak_rss_kib", u.peak_rss_kib}};
 }
 
+void add(ProcessUsage& sum, const ProcessUsage& u) {
+  sum.cpu_s += u.cpu_s;
+  sum.rss_kib += u.rss_kib;
+  sum.peak_rss_kib += u.peak_rss_kib;
+}
+
+std::string range_text(const UavRange& r) {
+  return fmt::format("{}-{}", r.first, r.last);
+}
+
+nlohmann::json to_json(const ShardRun& s) {
+  return {{"range", range_text(s.ids)},
+          {"first_uav_id", s.ids.first},
+          {"last_uav_id", s.ids.last},
+          {"pid", s.pid},
+          {"exit_code", s.exit_code},
+          {"cpu_s", s.end.cpu_s - s.idle.cpu_s},
+          {"idle_rss_kib", s.idle.rss_kib},
+          {"peak_rss_kib", s.end.peak_rss_kib},
+          {"log", s.log}};
+}
+
 nlohmann::json to_json(const WorkerResult& w) {
   return {{"uavs", w.uavs},
           {"accepted", w.accepted},
@@ -115,6 +137,16 @@ std::map<std::string, std::uint64_t> last_dropped_counts(const std::string& serv
 StressReport build_report(const StressOptions& o, const std::vector<WorkerResult>& workers,
                           std::vector<LoopRecord> loops, const ProcessUsage& service_idle,
                           const ProcessUsage& service_end, const std::string& service_log) {
+  ShardRun service;
+  service.ids = {o.first_uav_id, o.first_uav_id + o.uavs - 1};
+  service.idle = service_idle;
+  service.end = service_end;
+  service.log = service_log;
+  return build_report(o, workers, std::move(loops), std::vector<ShardRun>{service});
+}
+
+StressReport build_report(const StressOptions& o, const std::vector<WorkerResult>& workers,
+                          std::vector<LoopRecord> loops, const std::vector<ShardRun>& shards) {
   StressReport r;
   r.options = o;
   r.domain = o.domain;
@@ -144,17 +176,20 @@ StressReport build_report(const StressOptions& o, const std::vector<WorkerResult
   }
   r.loop_ms = percentiles(std::move(loop_ms));
   if (o.clock == "realtime") r.late_ms = percentiles(std::move(late_ms));
-  r.service_idle = service_idle;
-  r.service_end = service_end;
-  r.service_cpu_s = service_end.cpu_s - service_idle.cpu_s;
+  r.shards = shards;
+  for (const ShardRun& s : shards) {
+    add(r.service_idle, s.idle);
+    add(r.service_end, s.end);
+    for (const auto& [reason, n] : last_dropped_counts(s.log)) r.service_dropped[reason] += n;
+  }
+  r.service_cpu_s = r.service_end.cpu_s - r.service_idle.cpu_s;
   r.service_kib_per_uav =
-      (service_end.peak_rss_kib - service_idle.rss_kib) / static_cast<double>(o.uavs);
+      (r.service_end.peak_rss_kib - r.service_idle.rss_kib) / static_cast<double>(o.uavs);
   const double segments = static_cast<double>(r.healthy.segments + r.faulty.segments);
   if (segments > 0) {
     r.service_cpu_us_per_segment = r.service_cpu_s / segments * 1e6;
     r.agents_cpu_us_per_segment = r.agents_cpu_s / segments * 1e6;
   }
-  r.service_dropped = last_dropped_counts(service_log);
 
   auto problem = [&r](bool bad, const std::string& text) {
     if (bad) r.problems.push_back(text);
@@ -207,6 +242,15 @@ std::string format_report(const StressReport& r) {
       "{:.1f} MiB ({:.2f} KiB/UAV above idle)\n",
       r.service_cpu_s, r.service_cpu_us_per_segment, r.service_idle.rss_kib / 1024.0,
       r.service_end.peak_rss_kib / 1024.0, r.service_kib_per_uav);
+  if (r.shards.size() > 1) {
+    std::string each;
+    for (std::size_t i = 0; i < r.shards.size(); ++i) {
+      const ShardRun& s = r.shards[i];
+      each += fmt::format("{}{}: {} CPU {:.1f} s", i == 0 ? "" : "  ", i, range_text(s.ids),
+                          s.end.cpu_s - s.idle.cpu_s);
+    }
+    t += fmt::format("  shards         {}  (service: their sum)\n", each);
+  }
   t += fmt::format(
       "  agents         CPU {:.1f} s ({:.0f} us/segment)  peak RSS {:.1f} MiB per "
       "process\n",
@@ -234,6 +278,9 @@ void write_report_files(const StressReport& r, const std::string& out, bool plot
                   {"duration_s", o.duration_s},
                   {"max_segments", o.max_segments},
                   {"command_deadline_s", o.command_deadline_s},
+                  {"first_uav_id", o.first_uav_id},
+                  {"shards", o.shards},
+                  {"udp_only", o.udp_only},
                   {"domain", r.domain}};
   j["healthy"] = to_json(r.healthy);
   j["faulty"] = to_json(r.faulty);
@@ -252,6 +299,8 @@ void write_report_files(const StressReport& r, const std::string& out, bool plot
                   {"cpu_us_per_segment", r.service_cpu_us_per_segment},
                   {"kib_per_uav", r.service_kib_per_uav},
                   {"dropped", r.service_dropped}};
+  j["shards"] = nlohmann::json::array();
+  for (const ShardRun& s : r.shards) j["shards"].push_back(to_json(s));
   j["agents"] = {{"cpu_s", r.agents_cpu_s},
                  {"cpu_us_per_segment", r.agents_cpu_us_per_segment},
                  {"peak_rss_kib", r.agents_peak_rss_kib}};

@@ -13,8 +13,11 @@ namespace skylink::stress {
 
 class ChildProcess {
  public:
-  // Starts argv[0] with argv; stdout and stderr go to log_path. Throws std::runtime_error.
-  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path);
+  // Starts argv[0] with argv and this process's environment plus `extra_env` ("NAME=value",
+  // replacing a variable of the same name); stdout and stderr go to log_path. Throws
+  // std::runtime_error.
+  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path,
+               const std::vector<std::string>& extra_env = {});
   ~ChildProcess();  // a child still running is killed (SIGKILL) and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

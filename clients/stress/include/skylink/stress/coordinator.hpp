@@ -1,4 +1,5 @@
-// The coordinator of a stress run: it warms the radio map cache, starts skylink-netsvc and the
+// The coordinator of a stress run: it warms the radio map cache, starts --shards
+// skylink-netsvc processes (shard i with SKYLINK_STRESS_SHARD=i in its environment) and the
 // agent processes (this program with --worker), bounds the run by --duration-s, collects the
 // processes' results and writes the report. Exit code 0 = the run passed, 1 = it ran and
 // something was lost or wrong (listed), 2 = bad options, 3 = it could not run.

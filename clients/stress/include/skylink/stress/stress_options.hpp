@@ -1,6 +1,7 @@
 // skylink-stress's options: the fleet (UAVs, processes, faulty share), the clock, the bounds,
-// and where the service and the outputs are. A coordinator process starts one skylink-netsvc
-// and the agent processes (this program again, with --worker); both read these options.
+// and where the service and the outputs are. A coordinator process starts --shards
+// skylink-netsvc processes and the agent processes (this program again, with --worker); both
+// read these options.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +29,8 @@ struct StressOptions {
   std::uint32_t service_workers = 0;  // --workers of the service; 0 = its default
   double command_deadline_s = 10.0;   // the service's (its default); faulty UAVs expire after it
   std::uint32_t first_uav_id = 1;
+  std::uint32_t shards = 1;  // skylink-netsvc processes, each serving a contiguous id range
+  bool udp_only = false;     // UDPv4 only, no shared memory: the service(s) and the agents
   // Internal: set by the coordinator for an agent process.
   int worker_index = -1;  // 0..procs-1 healthy, procs = the faulty process
 };
@@ -35,6 +38,7 @@ struct StressOptions {
 inline constexpr std::uint32_t kMaxUavs = 100'000;
 inline constexpr std::uint32_t kMaxProcs = 64;
 inline constexpr std::uint32_t kMaxSegments = 10'000;
+inline constexpr std::uint32_t kMaxShards = 8;
 
 // Every option against its range, all errors at once.
 FieldErrors validate_stress_options(const StressOptions& options);
@@ -49,5 +53,16 @@ struct FleetSplit {
   std::uint32_t last(const StressOptions& o, int index) const;
 };
 FleetSplit split_fleet(const StressOptions& options);
+
+// A contiguous, inclusive range of uav_ids.
+struct UavRange {
+  std::uint32_t first = 0;
+  std::uint32_t last = 0;
+  std::uint32_t size() const { return last - first + 1; }
+};
+// The ids shard `index` (0..shards-1) serves: [first_uav_id, first_uav_id + uavs - 1] cut into
+// `shards` contiguous ranges, in order, whose sizes differ by at most one (the same
+// floor(i * uavs / shards) boundaries as split_fleet's processes). Needs 1 <= shards <= uavs.
+UavRange shard_range(const StressOptions& options, std::uint32_t index);
 
 }  // namespace skylink::stress

@@ -1,6 +1,6 @@
 // The stress run's report: the agent processes' results and loop records merged, the
-// service's CPU and memory, and the verdict. Written as stress.json, a one-screen text
-// summary, timeline.csv (per second) and, with --plot, stress.png.
+// service's CPU and memory (summed over its shards), and the verdict. Written as stress.json, a
+// one-screen text summary, timeline.csv (per second) and, with --plot, stress.png.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +27,16 @@ struct TimelineRow {
   double loop_p50_ms = 0.0, loop_p99_ms = 0.0;
 };
 
+// One skylink-netsvc of the run: the ids it served, how it ended, its usage when ready
+// (idle) and when the agents had ended, and its log.
+struct ShardRun {
+  UavRange ids;
+  int pid = 0;
+  int exit_code = 0;
+  ProcessUsage idle, end;
+  std::string log;
+};
+
 struct StressReport {
   StressOptions options;
   std::uint32_t domain = 0;
@@ -38,17 +48,21 @@ struct StressReport {
   double sustained_segments_per_s = 0.0;  // median of the full seconds in between
   Percentiles loop_ms;
   Percentiles late_ms;  // realtime only: loop minus the segment's scheduled duration
-  ProcessUsage service_idle, service_end;
-  double service_cpu_s = 0.0;        // during the run
-  double service_kib_per_uav = 0.0;  // (peak RSS - idle RSS) / UAVs
+  std::vector<ShardRun> shards;
+  ProcessUsage service_idle, service_end;  // summed over the shards
+  double service_cpu_s = 0.0;              // during the run, all shards
+  double service_kib_per_uav = 0.0;        // (peak RSS - idle RSS) / UAVs, summed over shards
   double agents_cpu_s = 0.0;
   double agents_peak_rss_kib = 0.0;  // the largest agent process
   double service_cpu_us_per_segment = 0.0, agents_cpu_us_per_segment = 0.0;
-  std::map<std::string, std::uint64_t> service_dropped;  // from its last summary line
+  std::map<std::string, std::uint64_t> service_dropped;  // last summary lines, summed
   std::vector<TimelineRow> timeline;
   std::vector<std::string> problems;  // empty = pass
 };
 
+StressReport build_report(const StressOptions& options, const std::vector<WorkerResult>& workers,
+                          std::vector<LoopRecord> loops, const std::vector<ShardRun>& shards);
+// One service serving every UAV (exit code 0).
 StressReport build_report(const StressOptions& options, const std::vector<WorkerResult>& workers,
                           std::vector<LoopRecord> loops, const ProcessUsage& service_idle,
                           const ProcessUsage& service_end, const std::string& service_log);
