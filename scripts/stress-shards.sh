@@ -20,7 +20,8 @@
 #   sudo bash scripts/stress-shards.sh
 #   UAVS=400 PROCS=2 SEGMENTS=10 REPS=1 sudo -E bash scripts/stress-shards.sh
 # Options (environment): UAVS (2000), PROCS (4), SEGMENTS (20, per mission), REPS (3), RAMP_S
-# (2), DURATION_S (300, per run), BUILD (build, the build tree), OUT (out/stress-shards).
+# (2), DURATION_S (300, per run), BUILD (build, the build tree), OUT (out/stress-shards),
+# STRESS_ARGS (more skylink-stress options for every run, e.g. "--qos-file my_qos.xml").
 # Outputs in $OUT/<run>-<rep>/ (skylink-stress's stress.json, netsvc*.log, ...), its stdout and
 # stderr in $OUT/<run>-<rep>.txt and .err, the table in $OUT/table.md. Must be run as root
 # (exit 2 otherwise). Exit 0 when every run passed, 1 otherwise.
@@ -35,6 +36,7 @@ ramp_s=${RAMP_S:-2}
 duration_s=${DURATION_S:-300}
 build=${BUILD:-build}
 out=${OUT:-out/stress-shards}
+read -r -a extra_args <<<"${STRESS_ARGS:-}"
 launcher=deploy/launch/skylink-launch.sh
 
 die() {
@@ -182,7 +184,7 @@ run() {
   ip netns exec "$ns_agents" env ROS_DISCOVERY_SERVER="$ds_ip:$port" \
     STRESS_SHARD_HOSTS="$shard_hosts" "$stress" "$@" --procs "$procs" \
     --max-segments "$segments" --ramp-s "$ramp_s" --duration-s "$duration_s" --udp-only \
-    --service "$wrapper" --out "$dir" >"$dir.txt" 2>"$dir.err" &
+    --service "$wrapper" --out "$dir" "${extra_args[@]}" >"$dir.txt" 2>"$dir.err" &
   pid=$!
   pids+=("$pid")
   deadline=$((SECONDS + duration_s + 60))

@@ -70,6 +70,15 @@
         </publishMode>
       </qos>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
+           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
+           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
     </data_writer>
 
     <data_reader profile_name="skylink_registration_reader">
@@ -132,6 +141,15 @@
           <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
+      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
+           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
+           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
     </data_writer>
 
     <data_reader profile_name="skylink_registration_status_reader">
@@ -195,6 +213,15 @@
           <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
+      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
+           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
+           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
     </data_writer>
 
     <data_reader profile_name="skylink_link_kpi_reader">
@@ -257,6 +284,15 @@
           <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
+      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
+           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
+           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
     </data_writer>
 
     <data_reader profile_name="skylink_speed_command_reader">

@@ -82,6 +82,9 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     EXPECT_EQ(w.resource_limits().max_samples, kFleet * expected.writer_depth);
     EXPECT_EQ(w.publish_mode().kind, expected.publish_mode);
     EXPECT_EQ(w.endpoint().history_memory_policy, expected.writer_memory);
+    // Lost samples are repaired within 0.1 s, not Fast DDS's default 3 s.
+    EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod,
+              eprosima::fastrtps::Duration_t(0, 100'000'000u));
 
     const fdds::DataReaderQos r = reader_qos(participant->subscriber(), expected.topic, {});
     EXPECT_EQ(r.reliability().kind,
