@@ -70,9 +70,9 @@
         </publishMode>
       </qos>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
-           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
-           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <!-- A sample lost on the way (a dropped UDP datagram) is repaired only after the
+           reader hears a HEARTBEAT; at Fast DDS's default period (3 s) that was a 2.5-3 s
+           loop p99 between network-namespace hosts. -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>
@@ -141,9 +141,9 @@
           <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
-      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
-           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
-           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <!-- A sample lost on the way (a dropped UDP datagram) is repaired only after the
+           reader hears a HEARTBEAT; at Fast DDS's default period (3 s) that was a 2.5-3 s
+           loop p99 between network-namespace hosts. -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>
@@ -213,9 +213,9 @@
           <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
-      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
-           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
-           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <!-- A sample lost on the way (a dropped UDP datagram) is repaired only after the
+           reader hears a HEARTBEAT; at Fast DDS's default period (3 s) that was a 2.5-3 s
+           loop p99 between network-namespace hosts. -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>
@@ -284,9 +284,9 @@
           <kind>SYNCHRONOUS</kind>
         </publishMode>
       </qos>
-      <!-- A sample lost on the way (a UDP datagram dropped by a full socket buffer) is
-           repaired only after the reader hears a HEARTBEAT; at Fast DDS's default period
-           (3 s) that was a 2.5-3 s loop p99 between network-namespace hosts. -->
+      <!-- A sample lost on the way (a dropped UDP datagram) is repaired only after the
+           reader hears a HEARTBEAT; at Fast DDS's default period (3 s) that was a 2.5-3 s
+           loop p99 between network-namespace hosts. -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>

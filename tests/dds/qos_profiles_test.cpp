@@ -85,6 +85,11 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     // Lost samples are repaired within 0.1 s, not Fast DDS's default 3 s.
     EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod,
               eprosima::fastrtps::Duration_t(0, 100'000'000u));
+    // The agents' writers leave content filtering to the readers (docs/dds.md "Shards").
+    const bool agents_writer =
+        expected.topic == TopicId::registration || expected.topic == TopicId::speed_command;
+    EXPECT_EQ(w.writer_resource_limits().reader_filters_allocation.maximum,
+              agents_writer ? 0U : 32U);
 
     const fdds::DataReaderQos r = reader_qos(participant->subscriber(), expected.topic, {});
     EXPECT_EQ(r.reliability().kind,
@@ -182,8 +187,11 @@ TEST(QosOverridesTest, FilteredReaderSlotsGoOnTheKpiWriterOnly) {
   auto participant = make_test_participant("qos", overrides);
   const auto& kpi = participant->create_writer(TopicId::link_kpi).get_qos();
   EXPECT_EQ(kpi.writer_resource_limits().reader_filters_allocation.maximum, 500U);
+  const auto& status = participant->create_writer(TopicId::registration_status).get_qos();
+  EXPECT_EQ(status.writer_resource_limits().reader_filters_allocation.maximum, 32U);  // default
+  // The agents' command writer filters for nobody, override or not.
   const auto& command = participant->create_writer(TopicId::speed_command).get_qos();
-  EXPECT_EQ(command.writer_resource_limits().reader_filters_allocation.maximum, 32U);  // default
+  EXPECT_EQ(command.writer_resource_limits().reader_filters_allocation.maximum, 0U);
 }
 
 }  // namespace

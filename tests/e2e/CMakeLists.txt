@@ -29,4 +29,10 @@ if(TARGET skylink-stress)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_smoke.sh $<TARGET_FILE:skylink-stress>
                    $<TARGET_FILE:skylink-netsvc> ${CMAKE_CURRENT_SOURCE_DIR}/config/e2e.yaml)
   set_tests_properties(e2e_stress_smoke PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS e2e)
+  # Two shards over UDP on loopback: every UAV done, no shard rejecting or losing samples.
+  add_test(NAME e2e_stress_shards
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stress_shards_smoke.sh
+                   $<TARGET_FILE:skylink-stress> $<TARGET_FILE:skylink-netsvc>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/config/e2e.yaml)
+  set_tests_properties(e2e_stress_shards PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS e2e)
 endif()

@@ -125,6 +125,15 @@ fdds::DataWriterQos writer_qos(fdds::Publisher& publisher, TopicId id,
     qos.publish_mode().kind = fdds::ASYNCHRONOUS_PUBLISH_MODE;
     qos.publish_mode().flow_controller_name = kFlowControllerName;
   }
+  if (id == TopicId::registration || id == TopicId::speed_command) {
+    // The agents' writers leave the filtering to the readers (the service shards): a sample
+    // is sent to every shard and dropped by those it is not for. With writer-side filtering
+    // every sample of an agent process is irrelevant to one shard, and Fast DDS 2.9 then
+    // had that shard's reader count samples as lost, UAVs expire and, with a 100 ms
+    // heartbeat, the writer spin in its GAP building (docs/dds.md "Shards").
+    qos.writer_resource_limits().reader_filters_allocation =
+        eprosima::fastrtps::ResourceLimitedContainerConfig::fixed_size_configuration(0);
+  }
   if (overrides.kpi_filtered_readers_max && id == TopicId::link_kpi) {
     auto& filters = qos.writer_resource_limits().reader_filters_allocation;
     filters.maximum = *overrides.kpi_filtered_readers_max;

@@ -121,8 +121,11 @@ struct NetworkService::Impl {
     registration_options.mask << fdds::StatusMask::subscription_matched()
                               << fdds::StatusMask::sample_rejected()
                               << fdds::StatusMask::sample_lost();
-    // A shard reads only its own uav_ids' registrations and commands; the agents need no
-    // change, and the writers of the agents filter for the shard (uav_id_filter.hpp).
+    // A shard reads only its own uav_ids' registrations and commands, and the agents need no
+    // change. The agents' writers leave the filtering to the shards' readers (writer_qos), so
+    // every shard receives every UAV's samples: its readers cannot be sized for its own share
+    // (max_uavs) and have no instance or sample bound (samples per instance stay bounded).
+    // Sized for the share, a shard rejected the other shards' samples and UAVs expired.
     const std::string& shard = config.service.shard_uav_ids;
     const std::vector<std::string> shard_parameters =
         shard.empty() ? std::vector<std::string>{}
@@ -132,9 +135,15 @@ struct NetworkService::Impl {
                                                  dds::kUavIdFilterExpression, shard_parameters,
                                                  dds::kUavIdFilterClass);
     };
+    const auto unbounded_for_shard = [&](fdds::DataReaderQos& qos) {
+      if (shard.empty()) return;
+      qos.resource_limits().max_instances = 0;  // 0: no limit (Fast DDS)
+      qos.resource_limits().max_samples = 0;
+    };
     if (!shard.empty()) {
       registration_options.filtered_topic =
           shard_topic(dds::TopicId::registration, dds::kRegistrationTopic);
+      registration_options.edit_qos = unbounded_for_shard;
     }
     registration_reader =
         &participant->create_reader(dds::TopicId::registration, registration_options);
@@ -148,8 +157,11 @@ struct NetworkService::Impl {
     // one instance before the listener runs (a datagram holds many), and with KEEP_LAST a
     // flood of foreign commands for a UAV would silently push out its agent's genuine one.
     // With KEEP_ALL a full queue rejects the sample and the reliable writer sends it again.
-    command_options.edit_qos = [](fdds::DataReaderQos& qos) {
-      qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    command_options.edit_qos = [&](fdds::DataReaderQos& qos) {
+      // A shard also holds the other shards' commands until its filter drops them: KEEP_ALL
+      // there filled their instances and rejected thousands of samples.
+      if (shard.empty()) qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+      unbounded_for_shard(qos);
     };
     command_reader = &participant->create_reader(dds::TopicId::speed_command, command_options);
   }
