@@ -38,6 +38,8 @@ build=${BUILD:-build}
 out=${OUT:-out/stress-shards}
 read -r -a extra_args <<<"${STRESS_ARGS:-}"
 launcher=deploy/launch/skylink-launch.sh
+# shellcheck source-path=SCRIPTDIR source=../tests/netns/netns_hosts.sh
+source tests/netns/netns_hosts.sh
 
 die() {
   echo "$me: $*" >&2
@@ -70,6 +72,7 @@ hosts=("$ns_ds" "$ns_a" "$ns_b" "$ns_agents")
 # 10.a.b.0/24 from the pid (a in 64-191): the namespaces are isolated, it cannot clash.
 net="10.$((64 + (id >> 8) % 128)).$((id % 256))"
 ds_ip=$net.1
+# shellcheck disable=SC2034 # filled and read by netns_hosts.sh
 namespaces=()
 pids=()
 tmp=""
@@ -81,7 +84,7 @@ alive() { kill -0 "$1" 2>/dev/null; }
 # delete the links and the namespaces.
 # shellcheck disable=SC2317 # run by the EXIT trap
 cleanup() {
-  local rc=$? pid ns deadline=$((SECONDS + 10)) left
+  local rc=$? pid deadline=$((SECONDS + 10)) left
   set +e
   trap - EXIT INT TERM
   for pid in "${pids[@]}"; do alive "$pid" && kill -TERM "$pid" 2>/dev/null; done
@@ -99,18 +102,7 @@ cleanup() {
     alive "$pid" && kill -KILL "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
   done
-  for ns in "${namespaces[@]}"; do
-    for pid in $(ip netns pids "$ns" 2>/dev/null); do kill -KILL "$pid" 2>/dev/null; done
-  done
-  for ns in "${hosts[@]}"; do ip -n "$ns" link del eth0 2>/dev/null; done # and its peer
-  ip -n "$ns_sw" link del br0 2>/dev/null
-  for ns in "${namespaces[@]}"; do
-    ip netns del "$ns" 2>/dev/null || { echo "$me: cannot delete namespace $ns" >&2; rc=1; }
-  done
-  if ip netns list 2>/dev/null | grep -qE -- "^sks-(ds|a|b|agents|sw)-$id( |$)"; then
-    echo "$me: namespaces left behind: $(ip netns list | grep -E -- "-$id( |$)")" >&2
-    rc=1
-  fi
+  netns_hosts_remove "sks-(ds|a|b|agents|sw)" "$id" "$ns_sw" "${hosts[@]}" || rc=1
   [[ -n $tmp ]] && rm -rf "$tmp"
   exit "$rc"
 }
@@ -119,30 +111,13 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 # --- the network ---------------------------------------------------------------------------
-step() { # <what> <ip args...>
-  local what=$1 msg
-  shift
-  msg=$(ip "$@" 2>&1) || { echo "$me: $what: ip $*: $msg" >&2; exit 3; }
+# shellcheck disable=SC2317 # called by netns_hosts_make
+network_error() {
+  echo "$me: $*" >&2
+  exit 3
 }
-for ns in "$ns_sw" "${hosts[@]}"; do
-  step "namespace" netns add "$ns"
-  namespaces+=("$ns")
-done
+netns_hosts_make network_error "$ns_sw" "$net" "${hosts[@]}" # the i-th host at $net.<i>
 tmp=$(mktemp -d -t "skylink-$me.XXXXXX")
-step "bridge" -n "$ns_sw" link add br0 type bridge
-step "bridge up" -n "$ns_sw" link set br0 up
-step "loopback" -n "$ns_sw" link set lo up
-host_number=1
-for ns in "${hosts[@]}"; do # eth0 in the host, its peer on the bridge; created inside
-  port_name=h$host_number
-  step "veth $port_name" -n "$ns" link add eth0 type veth peer name "$port_name" netns "$ns_sw"
-  step "bridge port" -n "$ns_sw" link set "$port_name" master br0
-  step "bridge port up" -n "$ns_sw" link set "$port_name" up
-  step "address" -n "$ns" addr add "$net.$host_number/24" dev eth0
-  step "eth0 up" -n "$ns" link set eth0 up
-  step "loopback" -n "$ns" link set lo up
-  host_number=$((host_number + 1))
-done
 echo "$me: hosts ${hosts[*]} on $net.0/24; $uavs UAVs, $procs agent processes, $segments" \
   "segments, $reps reps; outputs in $out"
 

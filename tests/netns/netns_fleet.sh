@@ -24,6 +24,8 @@ set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
 launcher="$here/../../deploy/launch/skylink-launch.sh"
+# shellcheck source-path=SCRIPTDIR source=netns_hosts.sh
+source "$here/netns_hosts.sh"
 scenario="$here/../e2e/config/e2e.yaml"
 readonly name=netns_fleet poll_s=0.1 port=11811 segments=40
 
@@ -57,8 +59,6 @@ ns_sw=sk-sw-$id
 # cannot clash with a real network; differing per run keeps two runs' logs apart.
 net="10.$((64 + (id >> 8) % 128)).$((id % 256))"
 ds_ip=$net.1
-svc_ip=$net.2
-agents_ip=$net.3
 namespaces=()
 pids=()
 tmp=""
@@ -96,20 +96,8 @@ cleanup() {
     fi
     wait "$pid" 2>/dev/null
   done
-  for ns in "${namespaces[@]}"; do
-    for pid in $(ip netns pids "$ns" 2>/dev/null); do kill -KILL "$pid" 2>/dev/null; done
-  done
-  for ns in "$ns_ds" "$ns_svc" "$ns_agents"; do
-    ip -n "$ns" link del eth0 2>/dev/null # and its peer in the switch
-  done
-  ip -n "$ns_sw" link del br0 2>/dev/null
-  for ns in "${namespaces[@]}"; do
-    ip netns del "$ns" 2>/dev/null || { echo "$name: cannot delete namespace $ns" >&2; rc=1; }
-  done
-  if ip netns list 2>/dev/null | grep -qE -- "^sk-(ds|svc|agents|sw)-$id( |$)"; then
-    echo "$name: namespaces left behind: $(ip netns list | grep -E -- "-$id( |$)")" >&2
+  netns_hosts_remove "sk-(ds|svc|agents|sw)" "$id" "$ns_sw" "$ns_ds" "$ns_svc" "$ns_agents" ||
     rc=1
-  fi
   if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
     echo "$name: PASS; files kept in $tmp (NETNS_KEEP)"
   elif ((rc == 0)); then
@@ -127,38 +115,11 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 # --- the network ---------------------------------------------------------------------------
-out=$(ip netns add "$ns_sw" 2>&1) || skip "ip netns add $ns_sw failed: $out"
-namespaces+=("$ns_sw")
-for ns in "$ns_ds" "$ns_svc" "$ns_agents"; do
-  out=$(ip netns add "$ns" 2>&1) || skip "ip netns add $ns failed: $out"
-  namespaces+=("$ns")
-done
+# ds at .1, svc at .2, agents at .3: the order of the hosts. A host that does not allow it
+# (no namespaces, veth or bridge support) is a skip, not a failure of Skylink.
+netns_hosts_make skip "$ns_sw" "$net" "$ns_ds" "$ns_svc" "$ns_agents"
 tmp=$(mktemp -d -t "skylink-$name.XXXXXX")
 echo "$name: namespaces ${namespaces[*]} net=$net.0/24 dir=$tmp"
-
-# net_step <what> <ip args...>: one step of building the network; an environment that does
-# not allow it (no veth or bridge support) is a skip, not a failure of Skylink.
-net_step() {
-  local what=$1 out
-  shift
-  out=$(ip "$@" 2>&1) || skip "$what: ip $*: $out"
-}
-net_step "bridge" -n "$ns_sw" link add br0 type bridge
-net_step "bridge up" -n "$ns_sw" link set br0 up
-net_step "loopback" -n "$ns_sw" link set lo up
-# host_link <namespace> <port name on the bridge> <address>: eth0 in the host, its peer in
-# the switch on the bridge. Created inside the namespaces: the host's network never sees it.
-host_link() {
-  net_step "veth $2" -n "$1" link add eth0 type veth peer name "$2" netns "$ns_sw"
-  net_step "bridge port $2" -n "$ns_sw" link set "$2" master br0
-  net_step "bridge port $2 up" -n "$ns_sw" link set "$2" up
-  net_step "address $3" -n "$1" addr add "$3/24" dev eth0
-  net_step "eth0 up" -n "$1" link set eth0 up
-  net_step "loopback" -n "$1" link set lo up
-}
-host_link "$ns_ds" ds "$ds_ip"
-host_link "$ns_svc" svc "$svc_ip"
-host_link "$ns_agents" agents "$agents_ip"
 
 # --- the processes -------------------------------------------------------------------------
 # start <log name> <namespace> <command...>: in the namespace, in the background, output in
