@@ -40,6 +40,8 @@ read -r -a extra_args <<<"${STRESS_ARGS:-}"
 launcher=deploy/launch/skylink-launch.sh
 # shellcheck source-path=SCRIPTDIR source=../tests/netns/netns_hosts.sh
 source tests/netns/netns_hosts.sh
+# shellcheck source-path=SCRIPTDIR source=../tests/lib/stop_processes.sh
+source tests/lib/stop_processes.sh
 
 die() {
   echo "$me: $*" >&2
@@ -84,24 +86,12 @@ alive() { kill -0 "$1" 2>/dev/null; }
 # delete the links and the namespaces.
 # shellcheck disable=SC2317 # run by the EXIT trap
 cleanup() {
-  local rc=$? pid deadline=$((SECONDS + 10)) left
+  local rc=$?
   set +e
   trap - EXIT INT TERM
-  for pid in "${pids[@]}"; do alive "$pid" && kill -TERM "$pid" 2>/dev/null; done
-  if [[ -n ${ds:-} ]]; then
-    alive "$ds" && kill -INT "$ds" 2>/dev/null
-    pids+=("$ds")
-  fi
-  while :; do
-    left=0
-    for pid in "${pids[@]}"; do alive "$pid" && left=1; done
-    ((left == 0 || SECONDS >= deadline)) && break
-    sleep "$poll_s"
-  done
-  for pid in "${pids[@]}"; do
-    alive "$pid" && kill -KILL "$pid" 2>/dev/null
-    wait "$pid" 2>/dev/null
-  done
+  [[ -n ${ds:-} ]] && alive "$ds" && kill -INT "$ds" 2>/dev/null # it stops cleanly on INT
+  stop_processes "$me" "$poll_s" "${pids[@]}"
+  [[ -n ${ds:-} ]] && stop_processes "$me" "$poll_s" --signal INT "$ds"
   netns_hosts_remove "sks-(ds|a|b|agents|sw)" "$id" "$ns_sw" "${hosts[@]}" || rc=1
   [[ -n $tmp ]] && rm -rf "$tmp"
   exit "$rc"

@@ -9,6 +9,9 @@
 # Every wait polls with a deadline; nothing sleeps to synchronise. E2E_KEEP=1 keeps the temp
 # dir of a passing test too.
 
+# shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/stop_processes.sh"
+
 E2E_CONFIG="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/config/e2e.yaml"
 E2E_PIDS=()
 E2E_LAST_PID=""
@@ -54,25 +57,10 @@ e2e_fail() {
 # On exit, whatever the reason: TERM every child still running, KILL what is left after 10 s,
 # reap them all. The temp dir is removed on success and kept (named) on failure.
 e2e_cleanup() {
-  local rc=$? pid deadline=$((SECONDS + 10)) left
+  local rc=$?
   set +e
   trap - EXIT INT TERM
-  for pid in "${E2E_PIDS[@]}"; do
-    e2e_alive "$pid" && kill -TERM "$pid" 2>/dev/null
-  done
-  while :; do
-    left=0
-    for pid in "${E2E_PIDS[@]}"; do e2e_alive "$pid" && left=1; done
-    ((left == 0 || SECONDS >= deadline)) && break
-    sleep "$E2E_POLL_S"
-  done
-  for pid in "${E2E_PIDS[@]}"; do
-    if e2e_alive "$pid"; then
-      echo "$E2E_NAME: pid $pid ignored SIGTERM for 10 s; SIGKILL" >&2
-      kill -KILL "$pid" 2>/dev/null
-    fi
-    wait "$pid" 2>/dev/null
-  done
+  stop_processes "$E2E_NAME" "$E2E_POLL_S" "${E2E_PIDS[@]}"
   if ((rc == 0)) && [[ -n ${E2E_KEEP:-} ]]; then
     echo "$E2E_NAME: PASS; files kept in $E2E_TMP (E2E_KEEP)"
   elif ((rc == 0)); then

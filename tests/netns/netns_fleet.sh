@@ -26,6 +26,8 @@ here="$(cd "$(dirname "$0")" && pwd)"
 launcher="$here/../../deploy/launch/skylink-launch.sh"
 # shellcheck source-path=SCRIPTDIR source=netns_hosts.sh
 source "$here/netns_hosts.sh"
+# shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
+source "$here/../lib/stop_processes.sh"
 scenario="$here/../e2e/config/e2e.yaml"
 readonly name=netns_fleet poll_s=0.1 port=11811 segments=40
 
@@ -79,23 +81,10 @@ alive() { kill -0 "$1" 2>/dev/null; }
 # left after 10 s and anything else still in our namespaces, delete the links and the
 # namespaces, check that none is left.
 cleanup() {
-  local rc=$? pid ns deadline=$((SECONDS + 10)) left
+  local rc=$?
   set +e
   trap - EXIT INT TERM
-  for pid in "${pids[@]}"; do alive "$pid" && kill -TERM "$pid" 2>/dev/null; done
-  while :; do
-    left=0
-    for pid in "${pids[@]}"; do alive "$pid" && left=1; done
-    ((left == 0 || SECONDS >= deadline)) && break
-    sleep "$poll_s"
-  done
-  for pid in "${pids[@]}"; do
-    if alive "$pid"; then
-      echo "$name: pid $pid ignored SIGTERM for 10 s; SIGKILL" >&2
-      kill -KILL "$pid" 2>/dev/null
-    fi
-    wait "$pid" 2>/dev/null
-  done
+  stop_processes "$name" "$poll_s" "${pids[@]}"
   netns_hosts_remove "sk-(ds|svc|agents|sw)" "$id" "$ns_sw" "$ns_ds" "$ns_svc" "$ns_agents" ||
     rc=1
   if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
