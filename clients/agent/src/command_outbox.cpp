@@ -4,8 +4,7 @@
 
 namespace skylink::agent {
 
-CommandOutbox::CommandOutbox(Write write, OnFailure on_failure)
-    : write_(std::move(write)), on_failure_(std::move(on_failure)), sender_([this] { run(); }) {}
+CommandOutbox::CommandOutbox(Send send) : send_(std::move(send)), sender_([this] { run(); }) {}
 
 void CommandOutbox::post(msg::SpeedCommand command) {
   {
@@ -26,11 +25,6 @@ void CommandOutbox::stop() {
   if (sender_.joinable()) sender_.join();
 }
 
-std::uint64_t CommandOutbox::batches() const {
-  const std::lock_guard lock(mutex_);
-  return batches_;
-}
-
 void CommandOutbox::run() {
   std::vector<msg::SpeedCommand> batch;
   for (;;) {
@@ -39,12 +33,9 @@ void CommandOutbox::run() {
       cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
       if (queue_.empty()) return;  // stopping, and everything queued is written
       batch.swap(queue_);
-      ++batches_;
     }
     // Outside the lock: the listeners keep queueing while this batch goes out.
-    for (const msg::SpeedCommand& command : batch) {
-      if (!write_(command)) on_failure_(command);
-    }
+    for (const msg::SpeedCommand& command : batch) send_(command);
     batch.clear();
   }
 }

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <condition_variable>
-#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -19,11 +18,10 @@ namespace skylink::agent {
 
 class CommandOutbox {
  public:
-  // Writes one command; false if it failed (the outbox then calls on_failure).
-  using Write = std::function<bool(const msg::SpeedCommand&)>;
-  using OnFailure = std::function<void(const msg::SpeedCommand&)>;
+  // Writes one command and deals with a failed write itself.
+  using Send = std::function<void(const msg::SpeedCommand&)>;
 
-  CommandOutbox(Write write, OnFailure on_failure);
+  explicit CommandOutbox(Send send);
   ~CommandOutbox() { stop(); }
   CommandOutbox(const CommandOutbox&) = delete;
   CommandOutbox& operator=(const CommandOutbox&) = delete;
@@ -33,18 +31,14 @@ class CommandOutbox {
   // Writes what is queued, then joins the sender. Idempotent.
   void stop();
 
-  std::uint64_t batches() const;  // sender wake-ups that found commands (for the log)
-
  private:
   void run();
 
-  Write write_;
-  OnFailure on_failure_;
-  mutable std::mutex mutex_;
+  Send send_;
+  std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<msg::SpeedCommand> queue_;
   bool stopping_ = false;
-  std::uint64_t batches_ = 0;
   std::thread sender_;
 };
 

@@ -116,23 +116,21 @@ void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
   }
 }
 
-// In the outbox's sender thread.
-bool FleetAgent::Impl::write_command(const msg::SpeedCommand& command) {
+// In the outbox's sender thread. A failed write fails the UAV.
+void FleetAgent::Impl::write_command(const msg::SpeedCommand& command) {
   // write() takes a non-const pointer but only reads the sample.
-  last_command_error =
+  const ReturnCode rc =
       command_writer->write(const_cast<msg::SpeedCommand*>(&command), fdds::HANDLE_NIL);
-  if (last_command_error != ReturnCode::RETCODE_OK) return false;
-  ++commands;
-  return true;
-}
-
-void FleetAgent::Impl::command_failed(const msg::SpeedCommand& command) {
+  if (rc == ReturnCode::RETCODE_OK) {
+    ++commands;
+    return;
+  }
   Slot* slot = find(command.uav_id());
   if (slot == nullptr) return;
   with_slot(*slot, [&](Pending&) {
     slot->agent.fail(FailureKind::internal, "writing the SpeedCommand of segment " +
                                                 std::to_string(command.segment_index()) + ": " +
-                                                dds::return_code_name(last_command_error));
+                                                dds::return_code_name(rc));
   });
 }
 

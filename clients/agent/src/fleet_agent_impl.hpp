@@ -82,8 +82,7 @@ struct FleetAgent::Impl {
   template <class Step>
   void with_slot(Slot& slot, Step&& step);
   void complete(Slot& slot, const Pending& pending);
-  bool write_command(const msg::SpeedCommand& command);
-  void command_failed(const msg::SpeedCommand& command);
+  void write_command(const msg::SpeedCommand& command);
 
   void take_kpis(fdds::DataReader& reader);
   void take_statuses(fdds::DataReader& reader);
@@ -136,9 +135,7 @@ struct FleetAgent::Impl {
   std::multiset<rtps::GuidPrefix_t> matched_prefixes;  // participants reading our commands
 
   // Every SpeedCommand goes out through it; alive whenever a listener can run.
-  CommandOutbox outbox{[this](const msg::SpeedCommand& c) { return write_command(c); },
-                       [this](const msg::SpeedCommand& c) { command_failed(c); }};
-  ReturnCode last_command_error = ReturnCode::RETCODE_OK;  // the sender thread's only
+  CommandOutbox outbox{[this](const msg::SpeedCommand& c) { write_command(c); }};
 
   KpiListener kpi_listener{*this};
   StatusListener status_listener{*this};
