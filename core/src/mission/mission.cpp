@@ -106,20 +106,7 @@ SegmentResult Mission::fly_segment(std::size_t arm, LinkSampler& sampler, const 
 }
 
 MissionSummary Mission::summary() const {
-  MissionSummary s;
-  s.segments = next_segment_;
-  s.distance_m = distance_m_;
-  s.travel_time_s = time_s_;
-  s.energy_J = energy_J_;
-  s.disconnected_s = disconnected_s_;
-  s.handovers = handovers_;
-  if (time_s_ > 0.0) {
-    s.mean_power_W = energy_J_ / time_s_;
-    s.ho_rate_per_s = handovers_ / time_s_;
-    s.mean_speed_mps = distance_m_ / time_s_;
-  }
-  if (distance_m_ > 0.0) s.ho_rate_per_km = handovers_ / (distance_m_ / 1000.0);
-  return s;
+  return make_summary(next_segment_, distance_m_, time_s_, energy_J_, disconnected_s_, handovers_);
 }
 
 }  // namespace skylink

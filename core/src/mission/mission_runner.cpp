@@ -1,28 +1,22 @@
 #include "skylink/mission/mission_runner.hpp"
 
+#include "skylink/mission/segment_learner.hpp"
+
 namespace skylink {
 
 MissionRun run_mission(Mission& mission, SpeedPolicy& policy, const RewardFunction& reward,
                        LinkSampler& sampler, bool record_samples) {
-  MissionRun run;
-  run.policy = policy.name();
-  run.seed = mission.plan().seed;
-  run.segments.reserve(mission.plan().segments);
+  SegmentLearner learner(policy, reward, policy.name(), mission.plan().seed,
+                         mission.plan().segments);
+  std::vector<SampleRecord> samples;
   SampleSink sink;
-  if (record_samples) sink = [&run](const SampleRecord& s) { run.samples.push_back(s); };
-  HandoverAverage handovers;
+  if (record_samples) sink = [&samples](const SampleRecord& s) { samples.push_back(s); };
   while (!mission.done()) {
-    const std::vector<std::size_t> feasible = mission.feasible_arms();
-    const std::size_t arm = policy.select(feasible);
-    SegmentResult segment = mission.fly_segment(arm, sampler, sink);
-    const double nbar = handovers.add(segment.ho_count);
-    const double r = reward.reward(segment, nbar);
-    policy.update(arm, r);
-    run.rewards.push_back(r);
-    run.mean_handovers.push_back(nbar);
-    run.segments.push_back(std::move(segment));
+    const std::size_t arm = learner.select(mission.feasible_arms());
+    learner.observe(mission.fly_segment(arm, sampler, sink));
   }
-  run.summary = mission.summary();
+  MissionRun run = learner.take_run();
+  run.samples = std::move(samples);
   return run;
 }
 

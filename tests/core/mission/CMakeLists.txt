@@ -10,4 +10,5 @@ skylink_add_test(mission_test
   reward_test.cpp
   segment_bookkeeping_test.cpp
   segment_energy_test.cpp
+  segment_learner_test.cpp
   ucb_mission_test.cpp)

@@ -9,23 +9,11 @@
 
 #include "skylink/mission/link_sampler.hpp"
 #include "skylink/mission/mission_plan.hpp"
+#include "skylink/mission/mission_run.hpp"
 #include "skylink/mission/segment_result.hpp"
 #include "skylink/power/rotary_wing_power.hpp"
 
 namespace skylink {
-
-struct MissionSummary {
-  std::size_t segments = 0;
-  double distance_m = 0.0;
-  double travel_time_s = 0.0;      // T_tr
-  double energy_J = 0.0;
-  double mean_power_W = 0.0;       // energy / T_tr
-  double disconnected_s = 0.0;     // T_D
-  std::uint32_t handovers = 0;
-  double ho_rate_per_s = 0.0;      // R_H
-  double ho_rate_per_km = 0.0;
-  double mean_speed_mps = 0.0;     // distance / T_tr
-};
 
 using SampleSink = std::function<void(const SampleRecord&)>;
 
