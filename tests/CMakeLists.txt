@@ -12,11 +12,12 @@ function(skylink_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# Tests mirror the code: tests/core/<module> for core/src/<module>, and so on.
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/* ${CMAKE_CURRENT_SOURCE_DIR}/cli
-     ${CMAKE_CURRENT_SOURCE_DIR}/dds ${CMAKE_CURRENT_SOURCE_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/netns
-     ${CMAKE_CURRENT_SOURCE_DIR}/stress)
-foreach(dir ${test_dirs})
+# Tests mirror the code: tests/core/<module> for core/src/<module>, tests/dds for dds/,
+# tests/netsvc for services/netsvc, tests/agent for clients/agent, and so on. The order
+# matters: netsvc and agent use the DDS test harness of tests/dds.
+file(GLOB core_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
+foreach(dir ${core_test_dirs} cli dds netsvc agent e2e netns stress)
+  get_filename_component(dir ${dir} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

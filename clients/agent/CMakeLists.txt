@@ -17,12 +17,12 @@ add_library(skylink_agent STATIC
   src/uav_ids.cpp)
 target_include_directories(skylink_agent PUBLIC include)
 target_link_libraries(skylink_agent
-  PUBLIC skylink_dds_common skylink_client_common CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC skylink_dds skylink_client_common CLI11::CLI11 nlohmann_json::nlohmann_json
          Threads::Threads
   PRIVATE skylink_warnings)
 
 add_executable(skylink-agent main.cpp)
-target_link_libraries(skylink-agent PRIVATE skylink_agent skylink_warnings)
+target_link_libraries(skylink-agent PRIVATE skylink_agent skylink_tid_cache skylink_warnings)
 
 add_executable(skylink-fleet-report fleet_report_main.cpp)
 target_link_libraries(skylink-fleet-report PRIVATE skylink_agent skylink_warnings)

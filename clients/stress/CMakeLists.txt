@@ -14,4 +14,4 @@ target_include_directories(skylink_stress PUBLIC include)
 target_link_libraries(skylink_stress PUBLIC skylink_agent PRIVATE skylink_warnings)
 
 add_executable(skylink-stress main.cpp)
-target_link_libraries(skylink-stress PRIVATE skylink_stress skylink_warnings)
+target_link_libraries(skylink-stress PRIVATE skylink_stress skylink_tid_cache skylink_warnings)

@@ -2,7 +2,8 @@
 <!--
   Skylink DDS QoS profiles (Fast DDS 2.9 XML profiles format).
 
-  One profile per (topic, side), applied by name by services/common:
+  One profile per (topic, side), applied by name by the DDS library (dds/), plus the
+  readers of a shard (skylink_<topic>_reader_shard, at the end):
     skylink_participant
     skylink_registration_writer          (agent)    skylink_registration_reader          (service)
     skylink_registration_status_writer   (service)  skylink_registration_status_reader   (agent)
@@ -14,9 +15,9 @@
   (max_instances = 10000, max_samples = max_instances * depth). The Fast DDS default is
   max_instances = 10: an endpoint left at the default silently stops taking new UAVs after
   the tenth (the writer refuses the write, the reader rejects the sample). A larger fleet
-  raises these numbers here, or with the fleet-size override in C++ (services/common).
+  raises these numbers here, or with the fleet-size override in C++ (dds/).
 
-  What this file cannot hold in Fast DDS 2.9, and services/common sets in C++ instead:
+  What this file cannot hold in Fast DDS 2.9, and dds/ sets in C++ instead:
     - flow controllers (the 2.9 XML parser rejects them);
     - writer_resource_limits.reader_filters_allocation (writer-side content filtering slots).
 
@@ -152,16 +153,19 @@
       </times>
     </data_writer>
 
+    <!-- KEEP_LAST 4 on the reader (the writer keeps 1): a status and the next one of the same
+         UAV (an EXPIRED after the acceptance, a second acceptance from a restarted service)
+         are both kept until the listener takes them. -->
     <data_reader profile_name="skylink_registration_status_reader">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>1</depth>
+          <depth>4</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
+          <max_samples>40000</max_samples>
           <max_instances>10000</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -295,15 +299,75 @@
       </times>
     </data_writer>
 
+    <!-- KEEP_ALL within 8 samples per UAV: Fast DDS may queue several samples of one instance
+         before the listener runs (a datagram holds many), and with KEEP_LAST a flood of
+         foreign commands for a UAV would silently push out its agent's genuine one. With
+         KEEP_ALL a full queue rejects the sample and the reliable writer sends it again. -->
     <data_reader profile_name="skylink_speed_command_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>80000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- ================================================================================
+         Shards (skylink-netsvc with service.shard_uav_ids): the registration and command
+         readers of a service that flies only a range of uav_ids. The agents' writers leave
+         the filtering to these readers (writer-side filtering made Fast DDS 2.9 report lost
+         samples and spin in GAP building, docs/dds.md "Shards"), so every shard receives every
+         UAV's samples: its readers cannot be sized for its own share and have no instance or
+         sample bound (0 = unlimited; the fleet-size override leaves an unlimited profile
+         unlimited). Samples per instance stay bounded. KEEP_LAST for commands here: KEEP_ALL
+         filled the instances with the other shards' commands and rejected thousands.
+         ================================================================================ -->
+    <data_reader profile_name="skylink_registration_reader_shard">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <data_reader profile_name="skylink_speed_command_reader_shard">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
           <depth>8</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>80000</max_samples>
-          <max_instances>10000</max_instances>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
           <allocated_samples>1000</allocated_samples>
         </resourceLimitsQos>

@@ -1,11 +1,13 @@
 # skylink-netsvc: the library skylink_netsvc (the whole service, testable in-process) and a
 # thin main that maps SIGINT/SIGTERM to a clean stop.
 add_library(skylink_netsvc STATIC
+  src/admission.cpp
   src/command_line.cpp
   src/counters.cpp
-  src/fleet_flight.cpp
-  src/fleet_registry.cpp
+  src/fleet_log.cpp
+  src/fleet_store.cpp
   src/fleet_writers.cpp
+  src/kpi_hold.cpp
   src/latency_window.cpp
   src/loggers.cpp
   src/network_service.cpp
@@ -22,8 +24,9 @@ add_library(skylink_netsvc STATIC
 target_include_directories(skylink_netsvc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(skylink_netsvc
-  PUBLIC skylink_dds_common skylink_core CLI11::CLI11 spdlog::spdlog Threads::Threads
+  PUBLIC skylink_dds skylink_core CLI11::CLI11 spdlog::spdlog Threads::Threads
   PRIVATE skylink_warnings yaml-cpp)
 
 add_executable(skylink-netsvc main.cpp)
-target_link_libraries(skylink-netsvc PRIVATE skylink_netsvc skylink_warnings)
+target_link_libraries(skylink-netsvc
+  PRIVATE skylink_netsvc skylink_client_common skylink_tid_cache skylink_warnings)

@@ -29,7 +29,8 @@ struct ExpectedQos {
   TopicId topic;
   fdds::DurabilityQosPolicyKind durability;
   std::int32_t writer_depth;
-  std::int32_t reader_depth;
+  std::int32_t reader_depth;  // samples per UAV: the depth, or the KEEP_ALL bound
+  fdds::HistoryQosPolicyKind reader_history;
   fdds::PublishModeQosPolicyKind publish_mode;
   eprosima::fastrtps::rtps::MemoryManagementPolicy_t writer_memory;
   eprosima::fastrtps::rtps::MemoryManagementPolicy_t reader_memory;
@@ -37,17 +38,19 @@ struct ExpectedQos {
 
 // The table of docs/dds.md "QoS per topic".
 const ExpectedQos kExpected[] = {
-    {TopicId::registration, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1,
+    {TopicId::registration, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1, fdds::KEEP_LAST_HISTORY_QOS,
      fdds::SYNCHRONOUS_PUBLISH_MODE, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::registration_status, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1,
+    {TopicId::registration_status, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 4,
+     fdds::KEEP_LAST_HISTORY_QOS, fdds::SYNCHRONOUS_PUBLISH_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
+     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
+    {TopicId::link_kpi, fdds::VOLATILE_DURABILITY_QOS, 4, 4, fdds::KEEP_LAST_HISTORY_QOS,
      fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::link_kpi, fdds::VOLATILE_DURABILITY_QOS, 4, 4, fdds::SYNCHRONOUS_PUBLISH_MODE,
-     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
-     eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::SYNCHRONOUS_PUBLISH_MODE,
+    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::KEEP_ALL_HISTORY_QOS,
+     fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
 };
@@ -82,6 +85,8 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     EXPECT_EQ(w.resource_limits().max_samples, kFleet * expected.writer_depth);
     EXPECT_EQ(w.publish_mode().kind, expected.publish_mode);
     EXPECT_EQ(w.endpoint().history_memory_policy, expected.writer_memory);
+    // Unregistering an instance disposes it (the service's disposal of a UAV relies on it).
+    EXPECT_TRUE(w.writer_data_lifecycle().autodispose_unregistered_instances);
     // Lost samples are repaired within 0.1 s, not Fast DDS's default 3 s.
     EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod,
               eprosima::fastrtps::Duration_t(0, 100'000'000u));
@@ -95,8 +100,10 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     EXPECT_EQ(r.reliability().kind,
               fdds::RELIABLE_RELIABILITY_QOS);  // Fast DDS default: BEST_EFFORT
     EXPECT_EQ(r.durability().kind, expected.durability);
-    EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
-    EXPECT_EQ(r.history().depth, expected.reader_depth);
+    EXPECT_EQ(r.history().kind, expected.reader_history);
+    if (expected.reader_history == fdds::KEEP_LAST_HISTORY_QOS) {
+      EXPECT_EQ(r.history().depth, expected.reader_depth);
+    }
     EXPECT_EQ(r.resource_limits().max_instances, kFleet);
     EXPECT_EQ(r.resource_limits().max_samples_per_instance, expected.reader_depth);
     EXPECT_EQ(r.resource_limits().max_samples, kFleet * expected.reader_depth);
@@ -142,8 +149,34 @@ TEST(QosOverridesTest, FleetSizeSetsInstancesAndSamplesOnBothSides) {
   EXPECT_EQ(w.resource_limits().max_samples_per_instance, 4);
   const auto& r = participant->create_reader(TopicId::speed_command).get_qos();
   EXPECT_EQ(r.resource_limits().max_instances, 25'000);
-  EXPECT_EQ(r.resource_limits().max_samples, 25'000 * 8);  // depth 8 per UAV
-  EXPECT_EQ(r.history().depth, 8);                         // the rest of the profile is untouched
+  EXPECT_EQ(r.resource_limits().max_samples, 25'000 * 8);  // 8 per UAV
+  EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);  // the rest of the profile is untouched
+}
+
+// A shard's readers receive every UAV's samples: no instance or sample bound, even under the
+// fleet-size override, and KEEP_LAST for commands (skylink_qos.xml, "Shards").
+TEST(QosOverridesTest, ShardReadersStayUnboundedUnderTheFleetSize) {
+  QosOverrides overrides;
+  overrides.fleet_size = 2'000;
+  auto participant = make_test_participant("qos", overrides);
+  for (const TopicId id : {TopicId::registration, TopicId::speed_command}) {
+    SCOPED_TRACE(topic_name(id));
+    ReaderOptions options;
+    options.profile_variant = kShardVariant;
+    const auto& r = participant->create_reader(id, options).get_qos();
+    EXPECT_EQ(r.resource_limits().max_instances, 0);
+    EXPECT_EQ(r.resource_limits().max_samples, 0);
+    EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 8 : 1);
+    EXPECT_EQ(r.durability().kind, id == TopicId::speed_command
+                                       ? fdds::VOLATILE_DURABILITY_QOS
+                                       : fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  }
+  // The plain readers are still sized for the fleet.
+  EXPECT_EQ(participant->create_reader(TopicId::speed_command).get_qos().resource_limits()
+                .max_instances,
+            2'000);
 }
 
 TEST(QosOverridesTest, NonPositiveFleetSizeIsRefused) {

@@ -3,7 +3,7 @@
 # the UAVs fly and a new one is started on the same domain. The agent must finish all its
 # UAVs (exit 0, 10 summaries), served by the new service.
 #
-# What a UAV experiences (services/netsvc/src/fleet_registry.cpp, FleetRegistry::admit, and
+# What a UAV experiences (services/netsvc/src/fleet_store.cpp, FleetStore::admit, and
 # clients/agent/src/uav_agent.cpp, UavAgent::restart; docs/dds.md, "What a UAV experiences
 # when the service restarts"):
 #   - the killed service answers nothing more: the command of the segment in flight is lost;

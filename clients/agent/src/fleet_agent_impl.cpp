@@ -23,11 +23,6 @@ namespace {
 // clock offsets between hosts.
 constexpr double kStaleStatusMargin_s = 1.0;
 
-// Depth of the agent's status reader: a status and the next one of the same UAV (an EXPIRED
-// after the acceptance, a second acceptance) are both kept until the listener takes them
-// (the XML profile has depth 1).
-constexpr std::int32_t kStatusReaderDepth = 4;
-
 double seconds_of(const rtps::Time_t& t) {
   return static_cast<double>(t.seconds()) + static_cast<double>(t.nanosec()) * 1e-9;
 }
@@ -69,11 +64,6 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   dds::ReaderOptions status_options;
   status_options.listener = &status_listener;
   status_options.filtered_topic = &status_topic;
-  status_options.edit_qos = [](fdds::DataReaderQos& qos) {
-    qos.history().depth = kStatusReaderDepth;
-    qos.resource_limits().max_samples_per_instance = kStatusReaderDepth;
-    qos.resource_limits().max_samples = qos.resource_limits().max_instances * kStatusReaderDepth;
-  };
   status_reader = &participant->create_reader(dds::TopicId::registration_status, status_options);
 
   dds::ReaderOptions kpi_options;
@@ -150,7 +140,6 @@ void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
           ++kpi_foreign;
           return;
         }
-        const SegmentKpi kpi = to_segment_kpi(sample);
         with_slot(*slot, [&](Pending& pending) {
           slot->last_heard = Clock::now();
           if (config.on_loop && slot->command_written != Clock::time_point{} &&
@@ -158,7 +147,7 @@ void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
             config.on_loop(sample, slot->last_heard - slot->command_written);
             slot->command_written = Clock::time_point{};
           }
-          switch (slot->agent.on_kpi(kpi)) {
+          switch (slot->agent.on_kpi(sample)) {
             case KpiOutcome::command:
               pending.command = slot->agent.next_command();
               break;
@@ -192,12 +181,11 @@ void FleetAgent::Impl::take_statuses(fdds::DataReader& reader) {
           ++status_foreign;
           return;
         }
-        const ServiceStatus status = to_service_status(sample);
-        with_slot(*slot, [&](Pending& pending) { handle_status(*slot, status, info, pending); });
+        with_slot(*slot, [&](Pending& pending) { handle_status(*slot, sample, info, pending); });
       });
 }
 
-void FleetAgent::Impl::handle_status(Slot& slot, const ServiceStatus& status,
+void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& status,
                                      const fdds::SampleInfo& info, Pending& pending) {
   UavAgent& agent = slot.agent;
   if (is_terminal(agent.state())) return;
@@ -221,7 +209,7 @@ void FleetAgent::Impl::handle_status(Slot& slot, const ServiceStatus& status,
 
   // Registered or flying.
   slot.last_heard = Clock::now();
-  if (!status.accepted) {
+  if (!status.accepted()) {
     agent.on_status(status);  // EXPIRED, or the service withdrew the UAV
     return;
   }

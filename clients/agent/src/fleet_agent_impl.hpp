@@ -18,7 +18,7 @@
 
 #include "command_outbox.hpp"
 #include "skylink/agent/fleet_agent.hpp"
-#include "skylink/agent/service_samples.hpp"
+#include "skylink/agent/uav_agent.hpp"
 #include "skylink/dds/writer_identity.hpp"
 
 namespace skylink::agent {
@@ -87,7 +87,7 @@ struct FleetAgent::Impl {
   void take_kpis(fdds::DataReader& reader);
   void take_statuses(fdds::DataReader& reader);
   void on_command_reader_matched(const fdds::PublicationMatchedStatus& status);
-  void handle_status(Slot& slot, const ServiceStatus& status, const fdds::SampleInfo& info,
+  void handle_status(Slot& slot, const msg::RegistrationStatus& status, const fdds::SampleInfo& info,
                      Pending& pending);
   bool service_reader_matched(const dds::WriterGuid& service_writer);
   void send_first_command(Slot& slot, Pending& pending);

@@ -5,7 +5,9 @@
 #include <fastdds/dds/common/InstanceHandle.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 
+#include "skylink/dds/kpi_translation.hpp"
 #include "skylink/dds/return_code.hpp"
+#include "skylink/dds/status_translation.hpp"
 #include "skylink/netsvc/loggers.hpp"
 
 namespace skylink::netsvc {
@@ -18,17 +20,15 @@ namespace {
 dds::WriterOptions writer_options() {
   dds::WriterOptions options;
   options.mask = fdds::StatusMask::none();
-  options.edit_qos = [](fdds::DataWriterQos& qos) {
-    // unregister_instance then also disposes: the agent sees NOT_ALIVE_DISPOSED.
-    qos.writer_data_lifecycle().autodispose_unregistered_instances = true;
-  };
+  // The profiles' QoS as they are. unregister_instance also disposes (DDS's default
+  // autodispose_unregistered_instances = true, which no profile changes; dds_qos_test checks
+  // it): the agent sees NOT_ALIVE_DISPOSED.
   return options;
 }
 
 template <class T>
-bool write(fdds::DataWriter& writer, const T& sample, const char* what) {
-  T copy = sample;  // DataWriter::write takes a non-const pointer
-  const ReturnCode code = writer.write(&copy, fdds::HANDLE_NIL);
+bool write(fdds::DataWriter& writer, T sample, const char* what) {
+  const ReturnCode code = writer.write(&sample, fdds::HANDLE_NIL);
   if (code == ReturnCode::RETCODE_OK) return true;
   logger(kDdsLog)->error("uav={}: write {} failed: {}", sample.uav_id(), what,
                          dds::return_code_name(code));
@@ -36,7 +36,7 @@ bool write(fdds::DataWriter& writer, const T& sample, const char* what) {
 }
 
 template <class T>
-void unregister(fdds::DataWriter& writer, std::uint32_t uav_id, const char* what) {
+bool unregister(fdds::DataWriter& writer, std::uint32_t uav_id, const char* what) {
   T key;
   key.uav_id(uav_id);
   const ReturnCode code = writer.unregister_instance(&key, fdds::HANDLE_NIL);
@@ -44,8 +44,17 @@ void unregister(fdds::DataWriter& writer, std::uint32_t uav_id, const char* what
   if (code != ReturnCode::RETCODE_OK && code != ReturnCode::RETCODE_PRECONDITION_NOT_MET) {
     logger(kDdsLog)->warn("uav={}: dispose {} failed: {}", uav_id, what,
                           dds::return_code_name(code));
+    return false;
   }
+  return true;
 }
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace
 
@@ -122,20 +131,29 @@ bool FleetWriters::kpi_reader_of(const dds::WriterGuid& participant) const {
   return kpi_matches_->has(participant);
 }
 
-bool FleetWriters::publish_status(const msg::RegistrationStatus& status) {
-  return write(*status_, status, "registration_status");
-}
-
-bool FleetWriters::publish_kpi(const msg::LinkKpi& kpi) {
-  return write(*kpi_, kpi, "link_kpi");
-}
-
-void FleetWriters::dispose_status(std::uint32_t uav_id) {
-  unregister<msg::RegistrationStatus>(*status_, uav_id, "registration_status");
-}
-
-void FleetWriters::dispose_kpi(std::uint32_t uav_id) {
-  unregister<msg::LinkKpi>(*kpi_, uav_id, "link_kpi");
+bool FleetWriters::publish(const FleetEvent& event) {
+  return std::visit(
+      Overloaded{
+          [this](const StatusAccepted& e) {
+            const dds::MissionEcho echo{e.segments, e.v_min_mps, e.v_max_mps, e.v_step_mps};
+            return write(*status_, dds::accepted_status(e.uav_id, echo), "registration_status");
+          },
+          [this](const StatusRejected& e) {
+            return write(*status_, dds::rejected_status(e.uav_id, e.reason_code, e.reason),
+                         "registration_status");
+          },
+          [this](const SegmentKpi& e) {
+            const dds::NextSpeedRange next{e.next_v_lo_mps, e.next_v_hi_mps};
+            return write(*kpi_, dds::to_dds_kpi(e.uav_id, e.segment, e.altitude_m, next),
+                         "link_kpi");
+          },
+          [this](const StatusDisposed& e) {
+            return unregister<msg::RegistrationStatus>(*status_, e.uav_id, "registration_status");
+          },
+          [this](const KpiDisposed& e) {
+            return unregister<msg::LinkKpi>(*kpi_, e.uav_id, "link_kpi");
+          }},
+      event);
 }
 
 void FleetWriters::wait_acknowledged(std::chrono::milliseconds timeout) {

@@ -1,4 +1,5 @@
-// The service's two DataWriters, registration_status and link_kpi, behind FleetPublisher.
+// The service's two DataWriters, registration_status and link_kpi, behind FleetPublisher: the
+// fleet's events become samples here (dds::accepted_status / rejected_status, dds::to_dds_kpi).
 // Disposal is unregister_instance with autodispose: the agents see the instance disposed, and
 // the writer frees the instance once every reader has acknowledged it (Fast DDS keeps an
 // instance that is only disposed).
@@ -30,10 +31,7 @@ class FleetWriters final : public FleetPublisher {
   // participant it had no reader of. Set before readers can match.
   void on_new_kpi_participant(std::function<void(const dds::WriterGuid&)> callback);
 
-  bool publish_status(const msg::RegistrationStatus& status) override;
-  bool publish_kpi(const msg::LinkKpi& kpi) override;
-  void dispose_status(std::uint32_t uav_id) override;
-  void dispose_kpi(std::uint32_t uav_id) override;
+  bool publish(const FleetEvent& event) override;
   bool kpi_reader_of(const dds::WriterGuid& participant) const override;
 
   // Waits, at most `timeout`, until every matched reader acknowledged everything written.

@@ -6,11 +6,13 @@
 
 #include "counters.hpp"
 #include "dds_listeners.hpp"
-#include "fleet_registry.hpp"
+#include "fleet_store.hpp"
 #include "fleet_writers.hpp"
+#include "kpi_hold.hpp"
 #include "latency_window.hpp"
 #include "registration_desk.hpp"
 #include "segment_flight.hpp"
+#include "skylink/commandPubSubTypes.h"
 #include "skylink/config/load_scenario.hpp"
 #include "skylink/config/validate_scenario.hpp"
 #include "skylink/dds/participant.hpp"
@@ -37,12 +39,28 @@ Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
 
-// Expiry and disposal run at a tenth of the shorter of the two times, within [5 ms, 500 ms].
-Clock::duration scan_interval(const ServiceConfig& c) {
+// What is due (expiry, disposal, held KPIs past their deadline) is popped at a tenth of the
+// shorter of the two times, within [5 ms, 500 ms].
+Clock::duration expiry_interval(const ServiceConfig& c) {
   double shortest_s = c.command_deadline_s;
   if (c.done_linger_s > 0.0) shortest_s = std::min(shortest_s, c.done_linger_s);
   return seconds(std::clamp(shortest_s / 10.0, 0.005, 0.5));
 }
+
+// The store's publisher for the whole life of the service: the writers while configured. The
+// store and the KPI hold outlive the writers, so that stats() and uav_state() can be called
+// at any time; nothing publishes once the writers are gone (the threads are stopped).
+class WritersOutlet final : public FleetPublisher {
+ public:
+  bool publish(const FleetEvent& event) override {
+    return writers != nullptr && writers->publish(event);
+  }
+  bool kpi_reader_of(const dds::WriterGuid& participant) const override {
+    return writers != nullptr && writers->kpi_reader_of(participant);
+  }
+
+  FleetWriters* writers = nullptr;  // set by configure() and shutdown(), with no thread running
+};
 
 }  // namespace
 
@@ -83,18 +101,28 @@ struct NetworkService::Impl {
   void on_command(const msg::SpeedCommand& command, const dds::WriterGuid& writer,
                   Clock::time_point received) {
     Counters::bump(counters.commands_received);
-    FleetRegistry::CommandOutcome outcome = registry->accept_command(command, writer, received);
+    const CommandRequest request{command.uav_id(), command.segment_index(), command.speed_mps(),
+                                 writer, received};
+    FleetStore::CommandOutcome outcome = store.accept_command(request);
     if (auto* ticket = std::get_if<SegmentTicket>(&outcome)) {
-      if (!workers.post(
-              [this, t = *ticket](SamplerCache& samplers) { flight->fly(t, samplers); })) {
-        registry->fail_segment(*ticket, "the worker pool is stopped");
+      if (!workers.post([this, t = *ticket](SamplerCache& samplers) mutable {
+            flight->fly(std::move(t), samplers);
+          })) {
+        store.fail_segment(*ticket, "the worker pool is stopped");
       }
     }
     changes.notify();
   }
 
+  // Runs on the timer thread.
+  void pop_due() {
+    const Clock::time_point now = Clock::now();
+    flight->release_due(now);
+    store.expire_due(now);
+  }
+
   void log_summary() {
-    registry->log_suppressed(Clock::now());
+    store.log_suppressed(Clock::now());
     const ServiceStats now = stats();
     std::string line;
     {
@@ -110,7 +138,8 @@ struct NetworkService::Impl {
   ServiceStats stats() const {
     ServiceStats s;
     counters.fill(s);
-    if (registry) registry->fill(s);
+    store.fill(s);
+    s.kpis_held = hold.size();
     return s;
   }
 
@@ -121,11 +150,10 @@ struct NetworkService::Impl {
     registration_options.mask << fdds::StatusMask::subscription_matched()
                               << fdds::StatusMask::sample_rejected()
                               << fdds::StatusMask::sample_lost();
-    // A shard reads only its own uav_ids' registrations and commands, and the agents need no
-    // change. The agents' writers leave the filtering to the shards' readers (writer_qos), so
-    // every shard receives every UAV's samples: its readers cannot be sized for its own share
-    // (max_uavs) and have no instance or sample bound (samples per instance stay bounded).
-    // Sized for the share, a shard rejected the other shards' samples and UAVs expired.
+    // A shard reads only its own uav_ids' registrations and commands through the uav_id
+    // filter, and the agents need no change. Its readers take the shard profiles of
+    // skylink_qos.xml ("Shards": every shard receives every UAV's samples, so they have no
+    // instance or sample bound).
     const std::string& shard = config.service.shard_uav_ids;
     const std::vector<std::string> shard_parameters =
         shard.empty() ? std::vector<std::string>{}
@@ -135,15 +163,10 @@ struct NetworkService::Impl {
                                                  dds::kUavIdFilterExpression, shard_parameters,
                                                  dds::kUavIdFilterClass);
     };
-    const auto unbounded_for_shard = [&](fdds::DataReaderQos& qos) {
-      if (shard.empty()) return;
-      qos.resource_limits().max_instances = 0;  // 0: no limit (Fast DDS)
-      qos.resource_limits().max_samples = 0;
-    };
     if (!shard.empty()) {
       registration_options.filtered_topic =
           shard_topic(dds::TopicId::registration, dds::kRegistrationTopic);
-      registration_options.edit_qos = unbounded_for_shard;
+      registration_options.profile_variant = dds::kShardVariant;
     }
     registration_reader =
         &participant->create_reader(dds::TopicId::registration, registration_options);
@@ -153,16 +176,6 @@ struct NetworkService::Impl {
           shard_topic(dds::TopicId::speed_command, dds::kSpeedCommandTopic);
     }
     command_options.listener = &command_listener;
-    // KEEP_ALL within the profile's limits (8 per UAV): Fast DDS may queue several samples of
-    // one instance before the listener runs (a datagram holds many), and with KEEP_LAST a
-    // flood of foreign commands for a UAV would silently push out its agent's genuine one.
-    // With KEEP_ALL a full queue rejects the sample and the reliable writer sends it again.
-    command_options.edit_qos = [&](fdds::DataReaderQos& qos) {
-      // A shard also holds the other shards' commands until its filter drops them: KEEP_ALL
-      // there filled their instances and rejected thousands of samples.
-      if (shard.empty()) qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-      unbounded_for_shard(qos);
-    };
     command_reader = &participant->create_reader(dds::TopicId::speed_command, command_options);
   }
 
@@ -184,15 +197,19 @@ struct NetworkService::Impl {
   Counters counters;
   ChangeNotifier changes;
   LatencyWindow latency;
+  // Alive from construction to destruction: stats() and uav_state() read them at any time.
+  WritersOutlet outlet;
+  FleetStore store{outlet, counters, changes};
+  KpiHold hold{outlet};
 
   std::unique_ptr<WorldCache> worlds;
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<FleetWriters> writers;
-  std::unique_ptr<FleetRegistry> registry;
   std::unique_ptr<RegistrationDesk> desk;
   std::unique_ptr<SegmentFlight> flight;
 
-  TimerThread timer;
+  TimerThread timer;   // expiry, summary, releases of held KPIs
+  KpiClock kpi_clock;  // realtime: the KPIs at their due time
   WorkerPool workers;
   WorkerPool registration_thread;
   SampleListener<msg::Registration> registration_listener{
@@ -247,23 +264,25 @@ void NetworkService::configure() {
     participant_config.overrides.fleet_size = kInstanceHeadroom * service.max_uavs;
     s.participant = std::make_unique<dds::Participant>(participant_config);
     s.writers = std::make_unique<FleetWriters>(*s.participant);
-    RegistryLimits limits;
+    StoreLimits limits;
     limits.max_uavs = service.max_uavs;
     limits.command_deadline = seconds(service.command_deadline_s);
     limits.linger = seconds(service.done_linger_s);
-    s.registry = std::make_unique<FleetRegistry>(limits, *s.writers, s.counters, s.changes);
+    s.store.set_limits(limits);
+    s.outlet.writers = s.writers.get();
     // KPIs held until an agent's reader matched are released on the timer thread, never on
     // the DDS thread that reports the match. When the timer does not run (inactive, or
     // deactivating), nothing is held or deactivate() releases it.
     s.writers->on_new_kpi_participant([&s](const dds::WriterGuid& reader) {
-      s.timer.schedule(Clock::now(), [&s, reader] { s.registry->release_held(reader); });
+      s.timer.schedule(Clock::now(), [&s, reader] { s.flight->release(reader); });
     });
-    s.desk = std::make_unique<RegistrationDesk>(*s.worlds, *s.registry, s.counters);
-    s.flight = std::make_unique<SegmentFlight>(service, *s.registry, s.timer, s.latency);
+    s.desk = std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters);
+    s.flight = std::make_unique<SegmentFlight>(service, s.store, s.hold, s.kpi_clock, s.latency,
+                                               s.changes);
   } catch (...) {
     s.flight.reset();
     s.desk.reset();
-    s.registry.reset();
+    s.outlet.writers = nullptr;
     s.writers.reset();
     s.participant.reset();
     s.worlds.reset();
@@ -283,10 +302,16 @@ void NetworkService::activate() {
   Impl& s = *impl_;
   s.require(Lifecycle::inactive, "activate");
   const ServiceConfig& service = s.config.service;
-  s.registry->set_accepting(true);
+  s.store.set_accepting(true);
+  s.hold.open();
   s.workers.start(effective_worker_threads(service), kWorkerLog);
   s.registration_thread.start(1, kRegistryLog);
-  s.timer.every(scan_interval(service), [&s] { s.registry->expire_and_dispose(Clock::now()); });
+  if (service.clock == ClockMode::realtime) {
+    s.kpi_clock.start(
+        [&s](DueSegment& due) { s.flight->complete(due.ticket, std::move(due.flown)); },
+        kWorkerLog);
+  }
+  s.timer.every(expiry_interval(service), [&s] { s.pop_due(); });
   if (service.summary_period_s > 0.0) {
     s.timer.every(seconds(service.summary_period_s), [&s] { s.log_summary(); });
   }
@@ -301,6 +326,7 @@ void NetworkService::activate() {
   } catch (...) {
     s.delete_readers();
     s.timer.stop();
+    s.kpi_clock.stop();
     s.registration_thread.stop();
     s.workers.stop();
     throw;
@@ -312,7 +338,7 @@ void NetworkService::activate() {
 void NetworkService::stop_accepting() {
   Impl& s = *impl_;
   s.require(Lifecycle::active, "stop_accepting");
-  s.registry->set_accepting(false);
+  s.store.set_accepting(false);
   logger(kNetsvcLog)->info("stopping: no new registrations or segments");
 }
 
@@ -320,20 +346,22 @@ void NetworkService::deactivate() {
   Impl& s = *impl_;
   s.require(Lifecycle::active, "deactivate");
   auto log = logger(kNetsvcLog);
-  s.registry->set_accepting(false);
+  s.store.set_accepting(false);
   // The segments in flight: realtime KPIs waiting for their time, and KPIs waiting for an
-  // agent's reader, are published now.
+  // agent's reader, are published now; from now on segments are completed at once.
+  s.kpi_clock.flush();
   s.timer.flush();
-  s.registry->release_all_held();
-  if (!s.registry->wait_idle(Clock::now() + kDrainTimeout)) {
+  s.flight->release_all();
+  if (!s.store.wait_idle(Clock::now() + kDrainTimeout)) {
     log->warn("deactivate: segments still in flight after {} s", kDrainTimeout.count());
   }
   s.delete_readers();
   s.workers.stop();              // runs what is still queued
   s.registration_thread.stop();  // queued registrations are answered REASON_SHUTTING_DOWN
+  s.kpi_clock.stop();
   s.timer.stop();
   s.log_summary();
-  s.registry->dispose_all();
+  s.store.dispose_all();
   s.writers->wait_acknowledged(kAckTimeout);
   s.lifecycle = Lifecycle::inactive;
   log->info("inactive: every instance disposed");
@@ -344,9 +372,10 @@ void NetworkService::shutdown() {
   if (s.lifecycle == Lifecycle::finalized) return;
   if (s.lifecycle == Lifecycle::active) deactivate();
   // Dependents first: the writers, then the participant (its readers are gone already).
+  // The store and the KPI hold stay (empty) until the destructor.
   s.flight.reset();
   s.desk.reset();
-  s.registry.reset();
+  s.outlet.writers = nullptr;
   s.writers.reset();
   s.participant.reset();
   s.worlds.reset();
@@ -377,8 +406,7 @@ bool NetworkService::wait_for(const std::function<bool(const ServiceStats&)>& pr
 }
 
 std::optional<UavState> NetworkService::uav_state(std::uint32_t uav_id) const {
-  if (!impl_->registry) return std::nullopt;
-  return impl_->registry->state_of(uav_id);
+  return impl_->store.state_of(uav_id);
 }
 
 std::string NetworkService::summary_line() const {

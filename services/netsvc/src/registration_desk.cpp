@@ -23,28 +23,34 @@ std::string joined(const FieldErrors& errors) {
 
 void RegistrationDesk::handle(const msg::Registration& sample, const dds::WriterGuid& writer) {
   Counters::bump(counters_.registrations_received);
-  // Shutting down, another participant's live UAV, or the same mission again.
-  if (registry_.try_answer(sample, writer, false)) return;
   const RegistrationCheck check = check_registration(sample, worlds_.base());
-  if (!check.ok()) {
-    registry_.reject(sample.uav_id(), msg::REASON_INVALID_FIELD, joined(check.errors));
-    return;
-  }
-  // A different mission for a live UAV, or no room for another.
-  if (registry_.try_answer(sample, writer, true)) return;
+  RegistrationRequest request;
+  request.uav_id = sample.uav_id();
+  request.writer = writer;
+  request.fields_ok = check.ok();
+  if (!check.ok()) request.field_errors = joined(check.errors);
+  request.same_mission = [&sample](const MissionIdentity& identity, const Trajectory& path) {
+    return same_mission(sample, identity, path);
+  };
+  if (store_.answer(request) != Admission::new_mission) return;
+  // The decision stays valid while the mission is built: registrations are handled one at a
+  // time on this thread, and only this thread creates or replaces a record. Other threads can
+  // only finish a live UAV (done, failed, expired) or dispose a finished one, which frees
+  // capacity and leaves "no live record of this uav_id" true. A stop that began meanwhile
+  // finds the UAV admitted, as if it had come just before.
   PreparedMission prepared;
   try {
     const dds::UavRegistration& registration = check.registration;
     prepared.identity = mission_identity(sample);
     prepared.world = worlds_.get(registration.prb_uav, registration.target_rate_bps);
-    prepared.mission = std::make_unique<Mission>(
+    prepared.mission = std::make_shared<Mission>(
         prepared.world->make_mission(make_registration_plan(*prepared.world, registration)));
   } catch (const std::exception& e) {
-    registry_.reject(sample.uav_id(), msg::REASON_INTERNAL_ERROR,
-                     std::string("the mission could not be built: ") + e.what());
+    store_.reject(sample.uav_id(), msg::REASON_INTERNAL_ERROR,
+                  std::string("the mission could not be built: ") + e.what());
     return;
   }
-  registry_.admit(sample, writer, std::move(prepared));
+  store_.admit(sample.uav_id(), writer, std::move(prepared));
 }
 
 }  // namespace skylink::netsvc

@@ -1,10 +1,10 @@
-// Registrations, one at a time in arrival order (on the service's registration thread):
-// what the registry can answer at once, then the field checks, then the mission is built
-// (outside the registry's lock) and admitted.
+// Registrations, one at a time in arrival order (on the service's registration thread): the
+// field check, the admission decision (once, in the store), then for a new mission the mission
+// is built outside every store lock and admitted.
 #pragma once
 
 #include "counters.hpp"
-#include "fleet_registry.hpp"
+#include "fleet_store.hpp"
 #include "skylink/dds/writer_identity.hpp"
 #include "skylink/registrationPubSubTypes.h"
 #include "world_cache.hpp"
@@ -13,14 +13,14 @@ namespace skylink::netsvc {
 
 class RegistrationDesk {
  public:
-  RegistrationDesk(WorldCache& worlds, FleetRegistry& registry, Counters& counters)
-      : worlds_(worlds), registry_(registry), counters_(counters) {}
+  RegistrationDesk(WorldCache& worlds, FleetStore& store, Counters& counters)
+      : worlds_(worlds), store_(store), counters_(counters) {}
 
   void handle(const msg::Registration& sample, const dds::WriterGuid& writer);
 
  private:
   WorldCache& worlds_;
-  FleetRegistry& registry_;
+  FleetStore& store_;
   Counters& counters_;
 };
 

@@ -4,11 +4,6 @@
 
 namespace skylink::netsvc {
 
-std::string bounded_reason(const std::string& text) {
-  if (text.size() <= msg::MAX_REASON_LENGTH) return text;
-  return text.substr(0, msg::MAX_REASON_LENGTH - 3) + "...";
-}
-
 const char* reason_code_name(std::uint16_t code) {
   switch (code) {
     case msg::REASON_OK:

@@ -1,4 +1,4 @@
-// Text for the registry's statuses and log lines.
+// Text for the fleet's log lines and reasons.
 #pragma once
 
 #include <cstdint>
@@ -7,10 +7,6 @@
 #include "skylink/dds/writer_identity.hpp"
 
 namespace skylink::netsvc {
-
-// The reason text, cut to the IDL bound (msg::MAX_REASON_LENGTH) with a visible "..."
-// (fastddsgen's fixed_string cuts silently).
-std::string bounded_reason(const std::string& text);
 
 // "invalid_field", "wrong_writer", ... for a RegistrationStatus reason code.
 const char* reason_code_name(std::uint16_t code);

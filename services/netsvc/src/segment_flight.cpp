@@ -3,44 +3,84 @@
 #include <chrono>
 #include <exception>
 
-#include "skylink/dds/kpi_translation.hpp"
 #include "skylink/netsvc/loggers.hpp"
 
 namespace skylink::netsvc {
 
-void SegmentFlight::fly(const SegmentTicket& ticket, SamplerCache& samplers) {
-  msg::LinkKpi kpi;
-  std::vector<std::size_t> next_arms;
+SegmentFlight::SegmentFlight(const ServiceConfig& config, FleetStore& store, KpiHold& hold,
+                             KpiClock& kpi_clock, LatencyWindow& latency, ChangeNotifier& changes)
+    : config_(config),
+      hold_deadline_(std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(config.command_deadline_s))),
+      store_(store),
+      hold_(hold),
+      kpi_clock_(kpi_clock),
+      latency_(latency),
+      changes_(changes) {}
+
+void SegmentFlight::fly(SegmentTicket ticket, SamplerCache& samplers) {
+  DueSegment due{std::move(ticket), {}};
+  const SegmentTicket& t = due.ticket;
   try {
-    Mission& mission = *ticket.mission;
-    const MissionPlan& plan = mission.plan();
-    LinkSampler& sampler = samplers.get(ticket.world, plan.altitude_m);
-    const SegmentResult segment = mission.fly_segment(ticket.arm, sampler);
-    next_arms = mission.feasible_arms();
-    kpi = dds::to_dds_kpi(ticket.uav_id, segment, plan.altitude_m,
-                          dds::next_speed_range(plan.speeds_mps, next_arms));
+    Mission& mission = *t.mission;
+    LinkSampler& sampler = samplers.get(t.world, mission.plan().altitude_m);
+    due.flown.segment = mission.fly_segment(t.arm, sampler);
+    due.flown.next_feasible_arms = mission.feasible_arms();
+    const SegmentResult& segment = due.flown.segment;
     logger(kWorkerLog)
-        ->trace("uav={} seg={}: flown speed_mps={} duration_s={} rho_d={} ho={}", ticket.uav_id,
-                ticket.segment_index, segment.speed_mps, segment.duration_s, segment.rho_d,
+        ->trace("uav={} seg={}: flown speed_mps={} duration_s={} rho_d={} ho={}", t.uav_id,
+                t.segment_index, segment.speed_mps, segment.duration_s, segment.rho_d,
                 segment.ho_count);
   } catch (const std::exception& e) {
-    registry_.fail_segment(ticket, e.what());
+    store_.fail_segment(t, e.what());
     return;
   }
-  auto publish = [this, ticket, kpi, next_arms] {
-    // A KPI held for discovery is not a loop of the service: it is not timed.
-    if (!registry_.complete_segment(ticket, kpi, next_arms)) return;
-    const auto latency = std::chrono::steady_clock::now() - ticket.received;
-    latency_.add(std::chrono::duration<double, std::milli>(latency).count());
-  };
   if (config_.clock == ClockMode::realtime) {
-    const auto delay = std::chrono::duration<double>(kpi.duration_s() * config_.time_scale);
-    const auto due =
-        ticket.received + std::chrono::duration_cast<std::chrono::steady_clock::duration>(delay);
-    if (timer_.schedule(due, publish)) return;
-    // The timer is flushing (shutdown): the segment in flight is published now.
+    const auto delay =
+        std::chrono::duration<double>(due.flown.segment.duration_s * config_.time_scale);
+    const auto at = t.received + std::chrono::duration_cast<Clock::duration>(delay);
+    if (kpi_clock_.push(at, due)) return;
+    // The KPI clock is flushing (deactivate): the segment is completed now.
   }
-  publish();
+  complete(due.ticket, std::move(due.flown));
+}
+
+void SegmentFlight::complete(const SegmentTicket& ticket, FlownSegment flown) {
+  if (hold_.hold(ticket, flown, Clock::now() + hold_deadline_)) {
+    changes_.notify();  // kpis_held
+    return;
+  }
+  if (!store_.complete_segment(ticket, std::move(flown))) return;
+  // A KPI held for discovery is not a loop of the service: only this path is timed.
+  const auto latency = Clock::now() - ticket.received;
+  latency_.add(std::chrono::duration<double, std::milli>(latency).count());
+}
+
+void SegmentFlight::complete_released(std::vector<KpiHold::Held> released) {
+  for (KpiHold::Held& held : released) {
+    store_.complete_segment(held.ticket, std::move(held.flown));
+  }
+  if (!released.empty()) changes_.notify();
+}
+
+void SegmentFlight::release(const dds::WriterGuid& participant) {
+  complete_released(hold_.release(participant));
+}
+
+void SegmentFlight::release_due(Clock::time_point now) {
+  std::vector<KpiHold::Held> released = hold_.release_due(now);
+  for (const KpiHold::Held& held : released) {
+    // No reader of the agent matched within the deadline: the KPI goes out regardless, and
+    // the UAV expires after another deadline unless a command comes.
+    logger(kRegistryLog)
+        ->warn("uav={} seg={}: no link_kpi reader of the agent after {} s; KPI published anyway",
+               held.ticket.uav_id, held.ticket.segment_index, config_.command_deadline_s);
+  }
+  complete_released(std::move(released));
+}
+
+void SegmentFlight::release_all() {
+  complete_released(hold_.close());
 }
 
 }  // namespace skylink::netsvc

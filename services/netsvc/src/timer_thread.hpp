@@ -1,6 +1,8 @@
-// One thread for everything that happens at a time rather than on an event: the realtime
-// clock's delayed KPIs (one-shot tasks), the expiry scan and the periodic summary (periodic
-// tasks). Tasks run one at a time on the timer thread and must be short.
+// One thread for what happens at a time rather than on an event: the releases of KPIs held
+// for an agent whose reader matched (one-shot tasks, run at once off the DDS thread), the pop
+// of what is due in the fleet (expiry, disposal) and the periodic summary (periodic tasks).
+// Tasks run one at a time on the timer thread and must be short. (The realtime clock's KPIs
+// have a thread of their own: due_queue.hpp.)
 #pragma once
 
 #include <chrono>

@@ -1,8 +1,9 @@
-// One UAV's agent: protocol steps 3 and 5 of docs/dds.md, without DDS. On an accepted status it
-// picks the speed of segment 0; on each segment's KPI it computes the reward, updates the
-// policy and picks the next speed. The arithmetic is core's run_mission loop
-// (core/src/mission/mission_runner.cpp), step for step, so a lock-step mission over DDS gives
-// the same arms and rewards as `skylink fly`, bit for bit.
+// One UAV's agent: protocol steps 3 and 5 of docs/dds.md, on the service's samples but without
+// a DDS entity (the fleet host reads and writes). On an accepted status it picks the speed of
+// segment 0; each segment's KPI becomes a core SegmentResult (dds::to_core_segment, the one
+// translation) that core's SegmentLearner observes before it picks the next speed. run_mission
+// (`skylink fly`) drives the same learner, so a lock-step mission over DDS gives the same arms
+// and rewards, bit for bit.
 //
 // Not thread-safe: the fleet host serialises the calls of one UAV.
 #pragma once
@@ -15,10 +16,10 @@
 #include <vector>
 
 #include "skylink/agent/agent_profile.hpp"
-#include "skylink/agent/service_samples.hpp"
 #include "skylink/bandit/policy.hpp"
-#include "skylink/mission/mission_runner.hpp"
-#include "skylink/mission/reward.hpp"
+#include "skylink/kpiPubSubTypes.h"
+#include "skylink/mission/segment_learner.hpp"
+#include "skylink/statusPubSubTypes.h"
 
 namespace skylink::agent {
 
@@ -58,6 +59,13 @@ enum class KpiOutcome : std::uint8_t {
   failed,   // the KPI broke the protocol; see failure()
 };
 
+// The command an agent sends: the speed of segment `segment_index`, arm `arm` of V.
+struct SpeedChoice {
+  std::uint32_t segment_index = 0;
+  std::size_t arm = 0;
+  double speed_mps = 0.0;  // exactly V[arm]
+};
+
 class UavAgent {
  public:
   UavAgent(std::uint32_t uav_id, std::uint64_t rd_seed, const AgentProfile& profile);
@@ -70,32 +78,33 @@ class UavAgent {
   // The service's status. Accepted while waiting: checks the echo, makes a fresh policy and
   // returns the command of segment 0 (protocol step 3). Rejected: the UAV fails. Ignored
   // (nullopt) once the UAV is done or failed.
-  std::optional<SpeedChoice> on_status(const ServiceStatus& status);
+  std::optional<SpeedChoice> on_status(const msg::RegistrationStatus& status);
 
   // Starts the mission again from segment 0 with a fresh policy and no records: the service
   // lost the UAV (it restarted) and accepted its registration again. Returns segment 0's command.
-  std::optional<SpeedChoice> restart(const ServiceStatus& status);
+  std::optional<SpeedChoice> restart(const msg::RegistrationStatus& status);
 
   // The KPI of the commanded segment (protocol step 5).
-  KpiOutcome on_kpi(const SegmentKpi& kpi);
+  KpiOutcome on_kpi(const msg::LinkKpi& kpi);
   // The last command chosen (valid after on_status accepted or KpiOutcome::command).
   const std::optional<SpeedChoice>& next_command() const { return command_; }
 
   // Ends the UAV as failed unless it is already done or failed; false if it was.
   bool fail(FailureKind kind, std::string reason, std::uint16_t reason_code = 0);
 
-  // The mission so far in core's terms: segments, rewards and nbar_H, and the summary
-  // recomputed like Mission::summary(). policy is the --policy text, seed the rd_seed.
-  const MissionRun& run() const { return run_; }
-  std::size_t segments_done() const { return run_.segments.size(); }
+  // The mission so far in core's terms (the learner's run): segments, rewards and nbar_H, and
+  // the summary summed like Mission::summary(). policy is the --policy text, seed the rd_seed.
+  const MissionRun& run() const { return learner_ ? learner_->run() : empty_run_; }
+  std::size_t segments_done() const { return run().segments.size(); }
   std::size_t segments_planned() const { return segments_; }
   // Wall time from the accepted status to the last KPI (or to now while flying).
   double flight_wall_s() const;
 
  private:
-  std::optional<SpeedChoice> start(const ServiceStatus& status);
-  std::optional<std::string> echo_mismatch(const ServiceStatus& status) const;
-  SegmentResult to_segment(const SegmentKpi& kpi) const;
+  std::optional<SpeedChoice> start(const msg::RegistrationStatus& status);
+  std::optional<std::string> echo_mismatch(const msg::RegistrationStatus& status) const;
+  std::optional<SpeedChoice> choose(std::uint32_t segment_index,
+                                    const std::vector<std::size_t>& feasible);
   KpiOutcome protocol_error(const std::string& what);
 
   std::uint32_t uav_id_;
@@ -105,10 +114,9 @@ class UavAgent {
   UavState state_ = UavState::waiting;
   Failure failure_;
   std::unique_ptr<SpeedPolicy> policy_;
-  HandoverAverage handovers_;
+  std::optional<SegmentLearner> learner_;  // of the current flight; made on acceptance
+  MissionRun empty_run_;                   // run() before the first acceptance
   std::optional<SpeedChoice> command_;
-  MissionRun run_;
-  double time_s_ = 0.0;  // mission time at the next segment's start, summed like Mission
   std::chrono::steady_clock::time_point started_{};
   std::chrono::steady_clock::time_point ended_{};
 };

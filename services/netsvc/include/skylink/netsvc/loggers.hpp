@@ -1,6 +1,6 @@
 // The service's subsystem loggers (spdlog): "netsvc" (lifecycle, summary), "registry"
 // (registrations, UAV states, rejections), "worker" (segments), "dds" (the DDS edge, shared
-// with services/common). Messages are key=value with the entity first: "uav=17 seg=3: ...".
+// with dds/). Messages are key=value with the entity first: "uav=17 seg=3: ...".
 #pragma once
 
 #include <spdlog/common.h>

@@ -1,4 +1,4 @@
-// skylink-netsvc as a library: one DDS participant, the fleet registry, a worker pool that
+// skylink-netsvc as a library: one DDS participant, the fleet store, a worker pool that
 // flies segments with core, and the timers (expiry, realtime clock, summary). An explicit
 // lifecycle, so start-up and teardown are testable states:
 //
@@ -12,7 +12,7 @@
 //   deactivate  stops taking registrations (REASON_SHUTTING_DOWN) and commands, finishes the
 //               segments in flight (realtime: publishes their KPIs now), deletes the readers,
 //               stops the threads, disposes every instance and waits (bounded) for the agents
-//               to acknowledge; the registry is then empty and activate() may run again
+//               to acknowledge; the fleet is then empty and activate() may run again
 //   shutdown    deactivates if needed, deletes the writers, then the participant
 //
 // The destructor shuts down. Methods are not meant to be called concurrently with each other

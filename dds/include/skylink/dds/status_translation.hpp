@@ -1,0 +1,30 @@
+// RegistrationStatus, the service's answer to a Registration and the end of a flight, built in
+// this one place: accepted with the echo of the mission, or rejected with a reason code and a
+// text (docs/dds.md, "Service", "Registrations").
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "skylink/statusPubSubTypes.h"
+
+namespace skylink::dds {
+
+// What an accepted status echoes of the mission the service will fly.
+struct MissionEcho {
+  std::uint32_t segments = 0;  // KPIs to expect
+  double v_min_mps = 0.0;      // slowest speed of the speed set
+  double v_max_mps = 0.0;      // fastest speed of the speed set
+  double v_step_mps = 0.0;     // spacing of the speed set
+};
+
+// accepted = true, REASON_OK, reason "".
+msg::RegistrationStatus accepted_status(std::uint32_t uav_id, const MissionEcho& echo);
+
+// accepted = false with `reason_code` (msg::REASON_*). A reason longer than
+// msg::MAX_REASON_LENGTH is cut to it with a visible "..." (fastddsgen's fixed_string would cut
+// silently). The echo fields are 0.
+msg::RegistrationStatus rejected_status(std::uint32_t uav_id, std::uint16_t reason_code,
+                                        const std::string& reason);
+
+}  // namespace skylink::dds

@@ -1,0 +1,278 @@
+#include "skylink/dds/participant.hpp"
+
+#include <algorithm>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/dds/topic/qos/TopicQos.hpp>
+#include <mutex>
+#include <stdexcept>
+
+#include "skylink/commandTypeObject.h"
+#include "skylink/dds/dds_logger.hpp"
+#include "skylink/dds/return_code.hpp"
+#include "skylink/dds/topic_traits.hpp"
+#include "skylink/dds/uav_id_filter.hpp"
+#include "skylink/kpiTypeObject.h"
+#include "skylink/registrationTypeObject.h"
+#include "skylink/statusTypeObject.h"
+
+namespace skylink::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+constexpr std::uint32_t kRegistrationSizeSlack = 2;
+
+std::size_t index_of(TopicId id) {
+  return static_cast<std::size_t>(id);
+}
+
+// The DDS-SQL filter of a ContentFilteredTopic needs each type's TypeObject. fastddsgen 2.3
+// registers it from the *data type's* default constructor, not the PubSubType's, so a filter
+// created before the first sample is constructed fails with "No TypeObject found": register
+// them explicitly, once per process.
+void register_type_objects() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    registerregistrationTypes();
+    registerstatusTypes();
+    registerkpiTypes();
+    registercommandTypes();
+  });
+}
+
+// No TypeObject or TypeInformation in the discovery data: a peer that lacks our types (the
+// Fast DDS 2.9 Discovery Server, any generic tool) builds them from those and crashes on
+// Registration's sequence of structs (eProsima/Fast-DDS #3296). Matching is by type name;
+// the local TypeObjects (register_type_objects) still serve the DDS-SQL filter.
+void no_type_object_on_the_wire(eprosima::fastdds::dds::TopicDataType& type) {
+  type.auto_fill_type_object(false);
+  type.auto_fill_type_information(false);
+}
+
+template <class T>
+fdds::TypeSupport make_type_support() {
+  auto* type = new typename TopicTraits<T>::PubSubType();
+  no_type_object_on_the_wire(*type);
+  return fdds::TypeSupport(type);  // takes ownership (Fast DDS API)
+}
+
+fdds::TypeSupport type_support(TopicId id) {
+  switch (id) {
+    case TopicId::registration: {
+      // The registration reader preallocates payloads of the type's bound (1024 waypoints,
+      // about 16.5 KiB) and Fast DDS drops a larger sample before the service sees it. The
+      // generated serializer does not enforce the bound, and a registration with too many
+      // waypoints must reach the service to be rejected with a reason: so the type admits
+      // twice the bound on the wire.
+      auto* type = new TopicTraits<msg::Registration>::PubSubType();
+      no_type_object_on_the_wire(*type);
+      type->m_typeSize *= kRegistrationSizeSlack;
+      return fdds::TypeSupport(type);  // takes ownership
+    }
+    case TopicId::registration_status:
+      return make_type_support<msg::RegistrationStatus>();
+    case TopicId::link_kpi:
+      return make_type_support<msg::LinkKpi>();
+    case TopicId::speed_command:
+      return make_type_support<msg::SpeedCommand>();
+  }
+  throw std::logic_error("unknown TopicId");
+}
+
+// Removes `entity` from `list`; false if this participant did not create it.
+template <class T>
+bool forget(std::vector<T*>& list, const T* entity) {
+  const auto it = std::find(list.begin(), list.end(), entity);
+  if (it == list.end()) {
+    return false;
+  }
+  list.erase(it);
+  return true;
+}
+
+}  // namespace
+
+Participant::Participant(const ParticipantConfig& config) : config_(config) {
+  load_qos_profiles(config_.qos_file);
+  fdds::DomainParticipantQos qos = participant_qos(config_.overrides);
+  qos.name(config_.name);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  const std::string where = "domain " + std::to_string(config_.domain_id) + ": ";
+  participant_ = &check_created(factory->create_participant(config_.domain_id, qos),
+                                where + "create_participant");
+  register_type_objects();
+  try {
+    register_uav_id_filter(*participant_);
+    for (const TopicId id : kAllTopics) {
+      fdds::TypeSupport type = type_support(id);
+      const std::string type_name = type.get_type_name();
+      check_ok(participant_->register_type(type), where + "register_type " + type_name);
+      topics_[index_of(id)] = &check_created(
+          participant_->create_topic(topic_name(id), type_name, fdds::TOPIC_QOS_DEFAULT),
+          where + "create_topic " + topic_name(id));
+    }
+    fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+    fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    if (!config_.partition.empty()) {
+      publisher_qos.partition().push_back(config_.partition.c_str());
+      subscriber_qos.partition().push_back(config_.partition.c_str());
+    }
+    publisher_ =
+        &check_created(participant_->create_publisher(publisher_qos), where + "create_publisher");
+    subscriber_ = &check_created(participant_->create_subscriber(subscriber_qos),
+                                 where + "create_subscriber");
+  } catch (...) {
+    delete_all();
+    throw;
+  }
+  dds_logger()->debug("domain={} name={}: participant created, QoS from {}", config_.domain_id,
+                      config_.name, config_.qos_file.empty() ? "embedded" : config_.qos_file);
+}
+
+Participant::~Participant() {
+  delete_all();
+}
+
+fdds::Topic& Participant::topic(TopicId id) {
+  return *topics_[index_of(id)];
+}
+
+fdds::DataWriter& Participant::create_writer(TopicId id, const WriterOptions& options) {
+  fdds::DataWriterQos qos = writer_qos(*publisher_, id, config_.overrides);
+  if (options.edit_qos) {
+    options.edit_qos(qos);
+  }
+  fdds::DataWriter& writer =
+      check_created(publisher_->create_datawriter(&topic(id), qos, options.listener, options.mask),
+                    std::string("create_datawriter on ") + topic_name(id));
+  const std::lock_guard lock(entities_mutex_);
+  writers_.push_back(&writer);
+  return writer;
+}
+
+fdds::DataReader& Participant::create_reader(TopicId id, const ReaderOptions& options) {
+  fdds::DataReaderQos qos = reader_qos(*subscriber_, id, config_.overrides, options.profile_variant);
+  if (options.edit_qos) {
+    options.edit_qos(qos);
+  }
+  fdds::TopicDescription* description = &topic(id);
+  if (options.filtered_topic != nullptr) {
+    if (options.filtered_topic->get_related_topic() != &topic(id)) {
+      throw std::invalid_argument(std::string("create_datareader on ") + topic_name(id) +
+                                  ": the filtered topic is over another topic");
+    }
+    description = options.filtered_topic;
+  }
+  fdds::DataReader& reader = check_created(
+      subscriber_->create_datareader(description, qos, options.listener, options.mask),
+      "create_datareader on " + description->get_name());
+  const std::lock_guard lock(entities_mutex_);
+  readers_.push_back(&reader);
+  return reader;
+}
+
+fdds::ContentFilteredTopic& Participant::create_filtered_topic(
+    TopicId id, const std::string& name, const std::string& expression,
+    const std::vector<std::string>& parameters, const std::string& filter_class) {
+  fdds::ContentFilteredTopic* created =
+      filter_class.empty()
+          ? participant_->create_contentfilteredtopic(name, &topic(id), expression, parameters)
+          : participant_->create_contentfilteredtopic(name, &topic(id), expression, parameters,
+                                                      filter_class.c_str());
+  fdds::ContentFilteredTopic& filtered =
+      check_created(created, "create_contentfilteredtopic '" + name + "' on " + topic_name(id) +
+                                 " with '" + expression + "'" +
+                                 (filter_class.empty() ? "" : " (class " + filter_class + ")"));
+  const std::lock_guard lock(entities_mutex_);
+  filtered_topics_.push_back(&filtered);
+  return filtered;
+}
+
+void Participant::delete_writer(fdds::DataWriter& writer) {
+  {
+    const std::lock_guard lock(entities_mutex_);
+    if (!forget(writers_, &writer)) {
+      throw std::invalid_argument("delete_writer: not a writer of this participant");
+    }
+  }
+  check_ok(publisher_->delete_datawriter(&writer), "delete_datawriter");
+}
+
+void Participant::delete_reader(fdds::DataReader& reader) {
+  {
+    const std::lock_guard lock(entities_mutex_);
+    if (!forget(readers_, &reader)) {
+      throw std::invalid_argument("delete_reader: not a reader of this participant");
+    }
+  }
+  check_ok(subscriber_->delete_datareader(&reader), "delete_datareader");
+}
+
+void Participant::delete_filtered_topic(fdds::ContentFilteredTopic& filtered_topic) {
+  {
+    const std::lock_guard lock(entities_mutex_);
+    if (!forget(filtered_topics_, &filtered_topic)) {
+      throw std::invalid_argument(
+          "delete_filtered_topic: not a filtered topic of this participant");
+    }
+  }
+  check_ok(participant_->delete_contentfilteredtopic(&filtered_topic),
+           "delete_contentfilteredtopic");
+}
+
+// Reverse order of creation, dependents first: readers, writers, filtered topics, subscriber,
+// publisher, topics, participant. A destructor cannot throw: failures are logged and the rest
+// is still deleted.
+void Participant::delete_all() noexcept {
+  if (participant_ == nullptr) {
+    return;
+  }
+  const auto log_failure = [this](const eprosima::fastrtps::types::ReturnCode_t& code,
+                                  const char* what) {
+    if (code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      return;
+    }
+    try {
+      dds_logger()->error("domain={}: {} failed: {}", config_.domain_id, what,
+                          return_code_name(code));
+    } catch (...) {  // logging must not end the teardown
+    }
+  };
+  const std::lock_guard lock(entities_mutex_);
+  for (auto it = readers_.rbegin(); it != readers_.rend(); ++it) {
+    log_failure(subscriber_->delete_datareader(*it), "delete_datareader");
+  }
+  readers_.clear();
+  for (auto it = writers_.rbegin(); it != writers_.rend(); ++it) {
+    log_failure(publisher_->delete_datawriter(*it), "delete_datawriter");
+  }
+  writers_.clear();
+  for (auto it = filtered_topics_.rbegin(); it != filtered_topics_.rend(); ++it) {
+    log_failure(participant_->delete_contentfilteredtopic(*it), "delete_contentfilteredtopic");
+  }
+  filtered_topics_.clear();
+  if (subscriber_ != nullptr) {
+    log_failure(participant_->delete_subscriber(subscriber_), "delete_subscriber");
+    subscriber_ = nullptr;
+  }
+  if (publisher_ != nullptr) {
+    log_failure(participant_->delete_publisher(publisher_), "delete_publisher");
+    publisher_ = nullptr;
+  }
+  for (auto it = topics_.rbegin(); it != topics_.rend(); ++it) {
+    if (*it != nullptr) {
+      log_failure(participant_->delete_topic(*it), "delete_topic");
+      *it = nullptr;
+    }
+  }
+  log_failure(eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->delete_participant(
+                  participant_),
+              "delete_participant");
+  participant_ = nullptr;
+}
+
+}  // namespace skylink::dds

@@ -1,0 +1,37 @@
+#include "skylink/dds/status_translation.hpp"
+
+namespace skylink::dds {
+
+namespace {
+
+std::string bounded_reason(const std::string& text) {
+  if (text.size() <= msg::MAX_REASON_LENGTH) return text;
+  return text.substr(0, msg::MAX_REASON_LENGTH - 3) + "...";
+}
+
+}  // namespace
+
+msg::RegistrationStatus accepted_status(std::uint32_t uav_id, const MissionEcho& echo) {
+  msg::RegistrationStatus status;
+  status.uav_id(uav_id);
+  status.accepted(true);
+  status.reason_code(msg::REASON_OK);
+  status.reason("");
+  status.segments(echo.segments);
+  status.v_min_mps(echo.v_min_mps);
+  status.v_max_mps(echo.v_max_mps);
+  status.v_step_mps(echo.v_step_mps);
+  return status;
+}
+
+msg::RegistrationStatus rejected_status(std::uint32_t uav_id, std::uint16_t reason_code,
+                                        const std::string& reason) {
+  msg::RegistrationStatus status;
+  status.uav_id(uav_id);
+  status.accepted(false);
+  status.reason_code(reason_code);
+  status.reason(bounded_reason(reason));
+  return status;
+}
+
+}  // namespace skylink::dds

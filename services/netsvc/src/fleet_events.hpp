@@ -1,0 +1,50 @@
+// What the fleet decides to publish, in core terms: statuses, KPIs and the disposal of a UAV's
+// instances. The fleet store queues them per UAV in decision order; FleetWriters translates
+// them into RegistrationStatus and LinkKpi samples at the DDS edge.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+
+#include "skylink/mission/segment_result.hpp"
+
+namespace skylink::netsvc {
+
+// A registration accepted (or answered again): the echo of the mission that will be flown.
+struct StatusAccepted {
+  std::uint32_t uav_id = 0;
+  std::uint32_t segments = 0;
+  double v_min_mps = 0.0;
+  double v_max_mps = 0.0;
+  double v_step_mps = 0.0;
+};
+
+// A registration rejected, or the end of a flight (REASON_EXPIRED, REASON_INTERNAL_ERROR).
+struct StatusRejected {
+  std::uint32_t uav_id = 0;
+  std::uint16_t reason_code = 0;  // msg::REASON_*
+  std::string reason;             // whole; the DDS edge cuts it to the IDL bound
+};
+
+// A flown segment's KPI, with the feasible speed range of the next segment ({0, 0} when done).
+struct SegmentKpi {
+  std::uint32_t uav_id = 0;
+  SegmentResult segment;
+  double altitude_m = 0.0;
+  double next_v_lo_mps = 0.0;
+  double next_v_hi_mps = 0.0;
+};
+
+// The UAV's status instance, or its KPI instance, is disposed (unregistered).
+struct StatusDisposed {
+  std::uint32_t uav_id = 0;
+};
+struct KpiDisposed {
+  std::uint32_t uav_id = 0;
+};
+
+using FleetEvent =
+    std::variant<StatusAccepted, StatusRejected, SegmentKpi, StatusDisposed, KpiDisposed>;
+
+}  // namespace skylink::netsvc

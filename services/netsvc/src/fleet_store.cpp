@@ -1,0 +1,422 @@
+#include "fleet_store.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <exception>
+#include <stdexcept>
+
+#include "registry_text.hpp"
+#include "skylink/dds/kpi_translation.hpp"
+#include "skylink/netsvc/loggers.hpp"
+#include "skylink/statusPubSubTypes.h"
+
+namespace skylink::netsvc {
+
+namespace {
+
+std::uint32_t uav_of(const FleetEvent& event) {
+  return std::visit([](const auto& e) { return e.uav_id; }, event);
+}
+
+double seconds_of(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+}  // namespace
+
+FleetStore::FleetStore(FleetPublisher& publisher, Counters& counters, ChangeNotifier& changes,
+                       Now now)
+    : publisher_(publisher), counters_(counters), changes_(changes), now_(std::move(now)) {}
+
+FleetStore::Record* FleetStore::find(Stripe& stripe, std::uint32_t uav_id) {
+  const auto it = stripe.records.find(uav_id);
+  return it == stripe.records.end() ? nullptr : &it->second;
+}
+
+FleetStore::Record* FleetStore::find_ticket(Stripe& stripe, const SegmentTicket& ticket) {
+  Record* record = find(stripe, ticket.uav_id);
+  // A busy record is never replaced (only finished ones are) nor disposed (it is live), so
+  // this only fails after dispose_all.
+  if (record == nullptr || record->generation != ticket.generation || !record->busy) {
+    return nullptr;
+  }
+  return record;
+}
+
+void FleetStore::publish_outbox(Stripe& stripe, std::unique_lock<std::mutex> lock) {
+  if (stripe.publishing) return;  // that thread writes ours too, after its own
+  stripe.publishing = true;
+  while (!stripe.outbox.empty()) {
+    stripe.sending.swap(stripe.outbox);
+    lock.unlock();
+    for (const FleetEvent& event : stripe.sending) {
+      bool written = false;
+      try {
+        written = publisher_.publish(event);
+      } catch (const std::exception& e) {
+        logger(kRegistryLog)->error("uav={}: publishing failed: {}", uav_of(event), e.what());
+      }
+      if (written && std::holds_alternative<SegmentKpi>(event)) {
+        Counters::bump(counters_.kpis_published);
+      }
+    }
+    stripe.sending.clear();
+    changes_.notify();
+    lock.lock();
+  }
+  stripe.publishing = false;
+}
+
+std::uint64_t FleetStore::live_count() const {
+  return state_counts_[static_cast<std::size_t>(UavState::registered)].load() +
+         state_counts_[static_cast<std::size_t>(UavState::flying)].load();
+}
+
+Admission FleetStore::answer(const RegistrationRequest& request) {
+  const std::uint32_t id = request.uav_id;
+  Stripe& stripe = stripe_of(id);
+  std::unique_lock lock(stripe.mutex);
+  Record* record = find(stripe, id);
+  AdmissionFacts facts;
+  facts.accepting = accepting_.load();
+  facts.fields_ok = request.fields_ok;
+  facts.live_count = live_count();
+  facts.max_uavs = limits_.max_uavs;
+  if (record != nullptr) {
+    facts.existing = record->state;
+    facts.same_owner = dds::same_participant(request.writer, record->owner);
+    // same_mission compares waypoints: only where it decides something.
+    facts.same_mission =
+        facts.same_owner && (is_live(record->state) || record->state == UavState::done) &&
+        request.same_mission &&
+        request.same_mission(record->identity, *record->mission->plan().trajectory);
+    facts.owner = record->owner;
+    facts.next_segment = record->next_segment;
+  }
+  const Admission admission = decide_admission(facts);
+  if (admission == Admission::new_mission) return admission;
+  const Clock::time_point now = now_();
+  if (admission == Admission::answer_again) {
+    Counters::bump(counters_.registrations_answered_again);
+    note_activity(stripe, id, *record, now);
+    stripe.outbox.emplace_back(accepted_event(id, *record));
+    logger(kRegistryLog)->debug("uav={}: identical registration, answered again", id);
+  } else {
+    reject_locked(stripe, id, admission_reason_code(admission),
+                  admission == Admission::invalid_field ? request.field_errors
+                                                        : admission_reason(admission, id, facts),
+                  now);
+  }
+  publish_outbox(stripe, std::move(lock));
+  return admission;
+}
+
+void FleetStore::reject(std::uint32_t uav_id, std::uint16_t reason_code,
+                        const std::string& reason) {
+  Stripe& stripe = stripe_of(uav_id);
+  std::unique_lock lock(stripe.mutex);
+  reject_locked(stripe, uav_id, reason_code, reason, now_());
+  publish_outbox(stripe, std::move(lock));
+}
+
+void FleetStore::reject_locked(Stripe& stripe, std::uint32_t uav_id, std::uint16_t reason_code,
+                               std::string reason, Clock::time_point now) {
+  log_.rejection(uav_id, reason_code, reason, now);
+  if (reason_code < kReasonCodes) Counters::bump(counters_.rejections[reason_code]);
+  // A status instance with no record behind it is disposed after the linger time (a later
+  // rejection of the same uav_id moves that on).
+  if (find(stripe, uav_id) == nullptr) {
+    const std::uint64_t generation = stripe.next_generation++;
+    stripe.rejections[uav_id] = generation;
+    stripe.due.push({now + limits_.linger, uav_id, generation, Due::rejection});
+  }
+  stripe.outbox.emplace_back(StatusRejected{uav_id, reason_code, std::move(reason)});
+}
+
+void FleetStore::admit(std::uint32_t uav_id, const dds::WriterGuid& writer,
+                       PreparedMission prepared) {
+  Stripe& stripe = stripe_of(uav_id);
+  std::unique_lock lock(stripe.mutex);
+  const Clock::time_point now = now_();
+  const auto [it, inserted] = stripe.records.try_emplace(uav_id);
+  Record& record = it->second;
+  bool kpi_instance = false;
+  if (!inserted) {
+    // answer() found no live record, and only the registration thread makes one.
+    if (is_live(record.state)) {
+      throw std::logic_error("FleetStore::admit: uav_id " + std::to_string(uav_id) + " is " +
+                             state_name(record.state) + ", not finished");
+    }
+    kpi_instance = record.kpi_instance;  // the same key: the writer keeps the instance
+    --state_counts_[static_cast<std::size_t>(record.state)];
+  }
+  record = Record{};
+  ++state_counts_[static_cast<std::size_t>(UavState::registered)];
+  record.state = UavState::registered;
+  record.owner = writer;
+  record.identity = prepared.identity;
+  record.world = std::move(prepared.world);
+  record.mission = std::move(prepared.mission);
+  record.generation = stripe.next_generation++;
+  record.feasible_arms = record.mission->feasible_arms();
+  record.kpi_instance = kpi_instance;
+  note_activity(stripe, uav_id, record, now);
+  stripe.rejections.erase(uav_id);
+  Counters::bump(counters_.registrations_accepted);
+  stripe.outbox.emplace_back(accepted_event(uav_id, record));
+  const MissionPlan& plan = record.mission->plan();
+  logger(kRegistryLog)
+      ->debug("uav={}: registered segments={} speeds={} altitude_m={} path_m={} owner={}", uav_id,
+              plan.segments, plan.speeds_mps.size(), plan.altitude_m, plan.trajectory->length_m(),
+              prefix_text(writer));
+  publish_outbox(stripe, std::move(lock));
+}
+
+StatusAccepted FleetStore::accepted_event(std::uint32_t uav_id, const Record& record) {
+  const MissionPlan& plan = record.mission->plan();
+  return {uav_id, static_cast<std::uint32_t>(plan.segments), plan.speeds_mps.front(),
+          plan.speeds_mps.back(), record.identity.v_step_mps};
+}
+
+FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& command) {
+  // `detail` only runs when the rate limit lets the line through.
+  const auto drop = [&](DropReason reason, const auto& detail) -> CommandOutcome {
+    Counters::bump(counters_.commands_dropped[static_cast<std::size_t>(reason)]);
+    log_.drop(command.uav_id, command.segment_index, command.speed_mps, reason, command.received,
+              detail);
+    return reason;
+  };
+  if (!accepting_.load()) {
+    return drop(DropReason::shutting_down, [] { return "the service is shutting down"; });
+  }
+  Stripe& stripe = stripe_of(command.uav_id);
+  const std::lock_guard lock(stripe.mutex);
+  Record* record = find(stripe, command.uav_id);
+  if (record == nullptr) return drop(DropReason::unknown, [] { return "no such UAV"; });
+  if (!dds::same_participant(command.writer, record->owner)) {
+    return drop(DropReason::wrong_writer, [&] {
+      return "writer " + dds::to_string(command.writer) +
+             " is not of the registering participant " + prefix_text(record->owner);
+    });
+  }
+  if (!is_live(record->state)) {
+    return drop(DropReason::done,
+                [&] { return std::string("the UAV is ") + state_name(record->state); });
+  }
+  // One segment in flight per UAV.
+  if (record->busy) {
+    return drop(DropReason::wrong_segment,
+                [&] { return fmt::format("segment {} is in flight", record->next_segment); });
+  }
+  if (command.segment_index != record->next_segment) {
+    return drop(DropReason::wrong_segment,
+                [&] { return fmt::format("expected seg={}", record->next_segment); });
+  }
+  const std::vector<double>& speeds = record->mission->plan().speeds_mps;
+  const std::optional<std::size_t> arm = dds::arm_of_speed(speeds, command.speed_mps);
+  const auto& feasible = record->feasible_arms;
+  if (!arm || !std::binary_search(feasible.begin(), feasible.end(), *arm)) {
+    return drop(DropReason::bad_speed, [&] {
+      const dds::NextSpeedRange range = dds::next_speed_range(speeds, feasible);
+      return fmt::format("{}; feasible [{}, {}] m/s",
+                         arm ? "a speed of the set, not reachable under a_max"
+                             : "not a speed of the set (within 1e-9)",
+                         range.v_lo_mps, range.v_hi_mps);
+    });
+  }
+  record->busy = true;
+  ++busy_count_;
+  Counters::bump(counters_.commands_accepted);
+  SegmentTicket ticket;
+  ticket.uav_id = command.uav_id;
+  ticket.segment_index = command.segment_index;
+  ticket.arm = *arm;
+  ticket.received = command.received;
+  ticket.owner = record->owner;
+  ticket.generation = record->generation;
+  ticket.mission = record->mission;
+  ticket.world = record->world;
+  return ticket;
+}
+
+bool FleetStore::complete_segment(const SegmentTicket& ticket, FlownSegment flown) {
+  const std::uint32_t id = ticket.uav_id;
+  Stripe& stripe = stripe_of(id);
+  std::unique_lock lock(stripe.mutex);
+  Record* record = find_ticket(stripe, ticket);
+  if (record == nullptr) return false;
+  const Clock::time_point now = now_();
+  record->busy = false;
+  --busy_count_;
+  record->next_segment = flown.segment.index + 1;
+  record->feasible_arms = std::move(flown.next_feasible_arms);
+  if (flown.segment.done) {
+    finish(stripe, id, *record, UavState::done, now);
+  } else if (record->state == UavState::registered) {
+    set_state(*record, UavState::flying);
+  }
+  note_activity(stripe, id, *record, now);
+  const MissionPlan& plan = record->mission->plan();
+  const dds::NextSpeedRange next = dds::next_speed_range(plan.speeds_mps, record->feasible_arms);
+  record->kpi_instance = true;
+  // The record has moved on before the write: the agent's next command may arrive before
+  // write() returns.
+  stripe.outbox.emplace_back(
+      SegmentKpi{id, std::move(flown.segment), plan.altitude_m, next.v_lo_mps, next.v_hi_mps});
+  publish_outbox(stripe, std::move(lock));
+  return true;
+}
+
+void FleetStore::fail_segment(const SegmentTicket& ticket, const std::string& error) {
+  Stripe& stripe = stripe_of(ticket.uav_id);
+  std::unique_lock lock(stripe.mutex);
+  Record* record = find_ticket(stripe, ticket);
+  if (record == nullptr) return;
+  record->busy = false;
+  --busy_count_;
+  finish(stripe, ticket.uav_id, *record, UavState::failed, now_());
+  logger(kRegistryLog)
+      ->error("uav={} seg={}: failed: {}", ticket.uav_id, ticket.segment_index, error);
+  Counters::bump(counters_.rejections[msg::REASON_INTERNAL_ERROR]);
+  stripe.outbox.emplace_back(
+      StatusRejected{ticket.uav_id, msg::REASON_INTERNAL_ERROR,
+                     fmt::format("segment {} failed: {}", ticket.segment_index, error)});
+  publish_outbox(stripe, std::move(lock));
+}
+
+void FleetStore::note_activity(Stripe& stripe, std::uint32_t uav_id, Record& record,
+                               Clock::time_point now) {
+  record.last_activity = now;
+  // One silence entry per live record at most: when it comes due early (the UAV was active
+  // since), expire_due pushes it again at last_activity + deadline. No push per segment.
+  if (record.silence_queued || !is_live(record.state) || record.busy) return;
+  record.silence_queued = true;
+  stripe.due.push({now + limits_.command_deadline, uav_id, record.generation, Due::silence});
+}
+
+void FleetStore::set_state(Record& record, UavState state) {
+  // The new state first: live_count() never undercounts (capacity errs on the safe side).
+  ++state_counts_[static_cast<std::size_t>(state)];
+  --state_counts_[static_cast<std::size_t>(record.state)];
+  record.state = state;
+}
+
+void FleetStore::finish(Stripe& stripe, std::uint32_t uav_id, Record& record, UavState state,
+                        Clock::time_point now) {
+  set_state(record, state);
+  stripe.due.push({now + limits_.linger, uav_id, record.generation, Due::linger});
+  if (state == UavState::done) ++missions_done_;
+  if (state == UavState::expired) ++missions_expired_;
+  if (state == UavState::failed) ++missions_failed_;
+  logger(kRegistryLog)->debug("uav={}: {}", uav_id, state_name(state));
+}
+
+void FleetStore::expire(Stripe& stripe, std::uint32_t uav_id, Record& record,
+                        Clock::time_point now) {
+  const double silent_s = seconds_of(now - record.last_activity);
+  finish(stripe, uav_id, record, UavState::expired, now);
+  Counters::bump(counters_.rejections[msg::REASON_EXPIRED]);
+  stripe.outbox.emplace_back(StatusRejected{
+      uav_id, msg::REASON_EXPIRED,
+      fmt::format("no valid command for segment {} within {} s (service.command_deadline_s)",
+                  record.next_segment, seconds_of(limits_.command_deadline))});
+  // No KPI is due any more; the status instance stays for the linger time so that a live but
+  // slow agent still reads REASON_EXPIRED.
+  if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{uav_id});
+  record.kpi_instance = false;
+  logger(kRegistryLog)
+      ->info("uav={} seg={}: expired after {:.3f} s of silence", uav_id, record.next_segment,
+             silent_s);
+}
+
+bool FleetStore::handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry,
+                            Clock::time_point now) {
+  const std::uint32_t id = entry.uav_id;
+  if (entry.kind == Due::rejection) {
+    const auto it = stripe.rejections.find(id);
+    if (it == stripe.rejections.end() || it->second != entry.generation) return false;
+    stripe.rejections.erase(it);
+    if (find(stripe, id) == nullptr) stripe.outbox.emplace_back(StatusDisposed{id});
+    return false;
+  }
+  Record* record = find(stripe, id);
+  if (record == nullptr || record->generation != entry.generation) return false;  // replaced
+  if (entry.kind == Due::silence) {
+    record->silence_queued = false;
+    // A finished UAV does not expire; a busy one queues again when its segment completes.
+    if (!is_live(record->state) || record->busy) return false;
+    const Clock::time_point deadline = record->last_activity + limits_.command_deadline;
+    if (deadline > now) {  // active since the entry was pushed
+      record->silence_queued = true;
+      stripe.due.push({deadline, id, record->generation, Due::silence});
+      return false;
+    }
+    expire(stripe, id, *record, now);
+    return true;
+  }
+  if (is_live(record->state)) return false;  // cannot happen: a record lingers once finished
+  if (record->kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id});
+  stripe.outbox.emplace_back(StatusDisposed{id});
+  --state_counts_[static_cast<std::size_t>(record->state)];
+  logger(kRegistryLog)->debug("uav={}: {} instances disposed", id, state_name(record->state));
+  stripe.records.erase(id);
+  return true;
+}
+
+void FleetStore::expire_due(Clock::time_point now) {
+  bool changed = false;
+  for (Stripe& stripe : stripes_) {
+    std::unique_lock lock(stripe.mutex);
+    while (const auto entry = stripe.due.pop_due(now)) {
+      changed = handle_due(stripe, *entry, now) || changed;
+    }
+    publish_outbox(stripe, std::move(lock));
+  }
+  if (changed) changes_.notify();
+}
+
+bool FleetStore::wait_idle(Clock::time_point deadline) const {
+  for (;;) {
+    const std::uint64_t seen = changes_.generation();
+    if (busy_count_.load() == 0) return true;
+    if (!changes_.wait_change(seen, deadline)) return busy_count_.load() == 0;
+  }
+}
+
+void FleetStore::dispose_all() {
+  for (Stripe& stripe : stripes_) {
+    std::unique_lock lock(stripe.mutex);
+    for (const auto& [id, record] : stripe.records) {
+      if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id});
+      stripe.outbox.emplace_back(StatusDisposed{id});
+      --state_counts_[static_cast<std::size_t>(record.state)];
+      if (record.busy) --busy_count_;
+    }
+    for (const auto& [id, generation] : stripe.rejections) {
+      if (find(stripe, id) == nullptr) stripe.outbox.emplace_back(StatusDisposed{id});
+    }
+    stripe.records.clear();
+    stripe.rejections.clear();
+    stripe.due.clear();
+    publish_outbox(stripe, std::move(lock));
+  }
+  changes_.notify();
+}
+
+void FleetStore::fill(ServiceStats& stats) const {
+  for (std::size_t s = 0; s < kUavStates; ++s) stats.uavs[s] = state_counts_[s].load();
+  stats.missions_done = missions_done_.load();
+  stats.missions_expired = missions_expired_.load();
+  stats.missions_failed = missions_failed_.load();
+}
+
+std::optional<UavState> FleetStore::state_of(std::uint32_t uav_id) const {
+  const Stripe& stripe = stripe_of(uav_id);
+  const std::lock_guard lock(stripe.mutex);
+  const auto it = stripe.records.find(uav_id);
+  if (it == stripe.records.end()) return std::nullopt;
+  return it->second.state;
+}
+
+}  // namespace skylink::netsvc

@@ -1,0 +1,227 @@
+// The fleet: one record per UAV and its state machine
+//   REGISTERED -> FLYING -> DONE, or FAILED (internal error) / EXPIRED (silent agent),
+// driven by core results (the flown SegmentResult, Mission::feasible_arms()), with the
+// protocol's decisions on commands (docs/dds.md, "Service", "Commands") and the application of
+// admission decisions (admission.hpp). Time comes from an injected clock.
+//
+// Work is serialised per UAV by striping: a record lives in stripe uav_id % kStripes, and
+// every decision about it is taken under that stripe's mutex, so UAVs of different stripes
+// never wait for each other; the counts behind ServiceStats are atomics. (Stripes rather than
+// a per-UAV sequencer: one uncontended mutex per decision and no task per event.)
+//
+// Decisions do not write. Each appends the events it decided (fleet_events.hpp) to its
+// stripe's outbox, under the stripe's lock, then publishes the outbox after releasing the
+// lock; one thread at a time publishes a stripe's outbox, in order. So the events of one UAV
+// reach the publisher in the order they were decided even when several threads decide about
+// it (a linger disposal on the timer thread and a new registration of that uav_id on the
+// registration thread; a released KPI and the next one), and no lock is held across a write.
+// A record moves on before its KPI is written: the agent's next command may arrive before
+// the write returns.
+//
+// A UAV has at most one segment in flight (its record is `busy`): only the holder of its
+// SegmentTicket touches its Mission (shared with the ticket) until it completes or fails the
+// segment. Per UAV the store keeps no samples, only the Mission (which shares its
+// trajectory) and a few fields.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <variant>
+#include <vector>
+
+#include "admission.hpp"
+#include "counters.hpp"
+#include "expiry_queue.hpp"
+#include "fleet_events.hpp"
+#include "fleet_log.hpp"
+#include "fleet_publisher.hpp"
+#include "skylink/dds/writer_identity.hpp"
+#include "skylink/mission/mission.hpp"
+#include "skylink/mission/mission_world.hpp"
+#include "skylink/netsvc/registration_check.hpp"
+#include "skylink/netsvc/service_stats.hpp"
+
+namespace skylink::netsvc {
+
+struct StoreLimits {
+  using Duration = std::chrono::steady_clock::duration;
+  int max_uavs = 10'000;                                 // live (registered + flying) UAVs
+  Duration command_deadline = std::chrono::seconds(10);  // silence that expires a live UAV
+  Duration linger = std::chrono::seconds(5);             // finished UAVs keep their instances
+};
+
+// A registration in the store's terms, after the field check.
+struct RegistrationRequest {
+  std::uint32_t uav_id = 0;
+  dds::WriterGuid writer;    // the registering DataWriter
+  bool fields_ok = true;     // check_registration found no bad field
+  std::string field_errors;  // else: the REASON_INVALID_FIELD text
+  // Whether the registration asks for this mission (same_mission with the sample).
+  std::function<bool(const MissionIdentity&, const Trajectory&)> same_mission;
+};
+
+// A mission ready to fly, built outside the store's locks.
+struct PreparedMission {
+  MissionIdentity identity;
+  std::shared_ptr<const MissionWorld> world;
+  std::shared_ptr<Mission> mission;
+};
+
+// A SpeedCommand in the store's terms.
+struct CommandRequest {
+  std::uint32_t uav_id = 0;
+  std::uint32_t segment_index = 0;
+  double speed_mps = 0.0;
+  dds::WriterGuid writer;  // the commanding DataWriter
+  std::chrono::steady_clock::time_point received;
+};
+
+// One accepted command: the segment its holder must fly, then complete or fail.
+struct SegmentTicket {
+  std::uint32_t uav_id = 0;
+  std::uint32_t segment_index = 0;
+  std::size_t arm = 0;
+  std::chrono::steady_clock::time_point received;
+  dds::WriterGuid owner;         // the registering participant (whose KPI reader counts)
+  std::uint64_t generation = 0;  // of the record that accepted it
+  std::shared_ptr<Mission> mission;
+  std::shared_ptr<const MissionWorld> world;  // the mission's world (for the sampler)
+};
+
+// A segment flown by core: its result and the arms feasible for the next one.
+struct FlownSegment {
+  SegmentResult segment;
+  std::vector<std::size_t> next_feasible_arms;  // Mission::feasible_arms() after it
+};
+
+class FleetStore {
+ public:
+  using Clock = std::chrono::steady_clock;
+  using Now = std::function<Clock::time_point()>;
+  using CommandOutcome = std::variant<SegmentTicket, DropReason>;
+  static constexpr std::size_t kStripes = 64;
+
+  FleetStore(FleetPublisher& publisher, Counters& counters, ChangeNotifier& changes,
+             Now now = &Clock::now);
+  FleetStore(const FleetStore&) = delete;
+  FleetStore& operator=(const FleetStore&) = delete;
+
+  // Before the service's threads start (not concurrently with decisions).
+  void set_limits(const StoreLimits& limits) { limits_ = limits; }
+
+  // While not accepting, registrations are answered REASON_SHUTTING_DOWN and commands dropped.
+  void set_accepting(bool accepting) { accepting_.store(accepting); }
+
+  // A registration, decided once (decide_admission on the record's facts) under its stripe's
+  // lock; every answer but new_mission is published. On new_mission the caller builds the
+  // mission and calls admit() (or reject() if it cannot be built).
+  Admission answer(const RegistrationRequest& request);
+  // A rejection the caller decided (REASON_INTERNAL_ERROR: the mission could not be built).
+  void reject(std::uint32_t uav_id, std::uint16_t reason_code, const std::string& reason);
+  // Admits the UAV after answer() returned new_mission for it: a fresh record in REGISTERED,
+  // replacing a finished one; the accepted status is published.
+  void admit(std::uint32_t uav_id, const dds::WriterGuid& writer, PreparedMission prepared);
+
+  // A command: a ticket for the segment, or why it is dropped (counted and rate-limit logged).
+  CommandOutcome accept_command(const CommandRequest& command);
+  // The ticket's segment was flown: the record moves on (FLYING or DONE) and the KPI is
+  // published. False if the ticket's record is gone (deactivate gave up waiting for it).
+  bool complete_segment(const SegmentTicket& ticket, FlownSegment flown);
+  // The ticket's segment could not be flown: the UAV is FAILED (REASON_INTERNAL_ERROR).
+  void fail_segment(const SegmentTicket& ticket, const std::string& error);
+
+  // Expires live UAVs silent for the command deadline, disposes the instances of finished
+  // UAVs (and of rejections without a record) after the linger: whatever is due at `now`.
+  void expire_due(Clock::time_point now);
+
+  // Waits until no segment is in flight; false at the deadline (steady_clock).
+  bool wait_idle(Clock::time_point deadline) const;
+  // Disposes every instance and forgets every UAV (deactivate; call when idle).
+  void dispose_all();
+
+  // Logs how many rejection and drop lines the rate limits held back since the last call.
+  void log_suppressed(Clock::time_point now) { log_.suppressed(now); }
+
+  // UAVs by state and finished missions: lock-free, any thread, any time.
+  void fill(ServiceStats& stats) const;
+  std::optional<UavState> state_of(std::uint32_t uav_id) const;
+
+ private:
+  struct Record {
+    UavState state = UavState::registered;
+    dds::WriterGuid owner;  // the registering writer; commands must come from its participant
+    MissionIdentity identity;
+    std::shared_ptr<const MissionWorld> world;
+    std::shared_ptr<Mission> mission;
+    std::uint64_t generation = 0;            // this record's, among all of its stripe
+    std::size_t next_segment = 0;            // the index the next command must carry
+    std::vector<std::size_t> feasible_arms;  // for that segment (Mission::feasible_arms())
+    bool busy = false;                       // a segment is queued or in flight
+    bool kpi_instance = false;               // a KPI of this UAV was written (same key kept)
+    bool silence_queued = false;             // its silence deadline is in the expiry queue
+    Clock::time_point last_activity;         // last status or KPI decided
+  };
+
+  enum class Due : std::uint8_t {
+    silence,   // a live UAV's command deadline
+    linger,    // a finished UAV's instances
+    rejection  // a status instance with no record behind it
+  };
+
+  struct Stripe {
+    mutable std::mutex mutex;
+    std::unordered_map<std::uint32_t, Record> records;  // node-based: references stay valid
+    // Status instances with no record: the generation of their linger entry.
+    std::unordered_map<std::uint32_t, std::uint64_t> rejections;
+    ExpiryQueue<Due> due;
+    std::uint64_t next_generation = 1;
+    std::vector<FleetEvent> outbox;   // decided, not yet published, in decision order
+    std::vector<FleetEvent> sending;  // what the publishing thread is writing
+    bool publishing = false;          // a thread is writing this stripe's outbox
+  };
+
+  Stripe& stripe_of(std::uint32_t uav_id) { return stripes_[uav_id % kStripes]; }
+  const Stripe& stripe_of(std::uint32_t uav_id) const { return stripes_[uav_id % kStripes]; }
+  static Record* find(Stripe& stripe, std::uint32_t uav_id);
+  static Record* find_ticket(Stripe& stripe, const SegmentTicket& ticket);
+
+  // Publishes the stripe's outbox unless another thread does already; releases the lock.
+  void publish_outbox(Stripe& stripe, std::unique_lock<std::mutex> lock);
+
+  void reject_locked(Stripe& stripe, std::uint32_t uav_id, std::uint16_t reason_code,
+                     std::string reason, Clock::time_point now);
+  static StatusAccepted accepted_event(std::uint32_t uav_id, const Record& record);
+  void note_activity(Stripe& stripe, std::uint32_t uav_id, Record& record, Clock::time_point now);
+  void set_state(Record& record, UavState state);
+  void finish(Stripe& stripe, std::uint32_t uav_id, Record& record, UavState state,
+              Clock::time_point now);
+  void expire(Stripe& stripe, std::uint32_t uav_id, Record& record, Clock::time_point now);
+  // One due entry; true if something changed.
+  bool handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry, Clock::time_point now);
+  std::uint64_t live_count() const;
+
+  StoreLimits limits_;
+  FleetPublisher& publisher_;
+  Counters& counters_;
+  ChangeNotifier& changes_;
+  Now now_;
+  FleetLog log_;
+
+  std::atomic<bool> accepting_{true};
+  std::array<std::atomic<std::uint64_t>, kUavStates> state_counts_{};
+  std::atomic<std::uint64_t> busy_count_{0};
+  std::atomic<std::uint64_t> missions_done_{0};
+  std::atomic<std::uint64_t> missions_expired_{0};
+  std::atomic<std::uint64_t> missions_failed_{0};
+  std::array<Stripe, kStripes> stripes_;
+};
+
+}  // namespace skylink::netsvc

@@ -1,0 +1,111 @@
+// Fakes for the unit tests of the fleet's parts (no DDS, no sleeps): a clock advanced by hand,
+// a publisher that records the events and says which participants have a matched KPI reader,
+// writer GUIDs, and missions of a small world flown with core.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <set>
+#include <variant>
+#include <vector>
+
+#include "fleet_publisher.hpp"
+#include "fleet_store.hpp"
+#include "skylink/config/scenario.hpp"
+#include "skylink/mission/mission_world.hpp"
+
+namespace skylink::netsvc::testing {
+
+class FakeClock {
+ public:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point now() const { return now_; }
+  void advance(Clock::duration d) { now_ += d; }
+  // For FleetStore's injected clock.
+  FleetStore::Now function() {
+    return [this] { return now_; };
+  }
+
+ private:
+  Clock::time_point now_ = Clock::time_point{} + std::chrono::hours(1);
+};
+
+class RecordingPublisher final : public FleetPublisher {
+ public:
+  // The event counts as written when publish() returns: after on_publish.
+  bool publish(const FleetEvent& event) override {
+    if (on_publish) on_publish(event);
+    events.push_back(event);
+    return true;
+  }
+  bool kpi_reader_of(const dds::WriterGuid& participant) const override {
+    return matched.count(participant.guidPrefix) != 0;
+  }
+
+  // The events since the last take().
+  std::vector<FleetEvent> take() {
+    std::vector<FleetEvent> out;
+    out.swap(events);
+    return out;
+  }
+
+  std::vector<FleetEvent> events;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> matched;
+  std::function<void(const FleetEvent&)> on_publish;  // runs inside publish()
+};
+
+// A DataWriter `entity` of participant `participant`.
+inline dds::WriterGuid writer_guid(std::uint8_t participant, std::uint8_t entity = 1) {
+  dds::WriterGuid guid;
+  guid.guidPrefix.value[0] = participant;
+  guid.entityId.value[3] = entity;
+  return guid;
+}
+
+// A 300 m random-direction path in 6 segments over a few cells, speeds 1..20 m/s, exact link
+// model: a mission flies in milliseconds.
+inline Scenario tiny_scenario() {
+  Scenario s;
+  s.network.area_m = {2000.0, 2000.0};
+  s.radio_map.enabled = false;
+  s.uav.v_min_mps = 1.0;
+  s.uav.v_max_mps = 20.0;
+  s.uav.v_step_mps = 1.0;
+  s.mission.path_length_m = 300.0;
+  s.mission.segments = 6;
+  s.mission.leg_length_m = 100.0;
+  s.mission.sample_spacing_m = 2.0;
+  return s;
+}
+
+inline std::shared_ptr<const MissionWorld> tiny_world() {
+  static const auto world = std::make_shared<const MissionWorld>(tiny_scenario());
+  return world;
+}
+
+inline PreparedMission prepared_mission(std::uint64_t seed) {
+  PreparedMission prepared;
+  prepared.world = tiny_world();
+  prepared.identity.v_step_mps = tiny_scenario().uav.v_step_mps;
+  prepared.identity.rd_seed = seed;
+  prepared.mission = std::make_shared<Mission>(prepared.world->make_mission(seed));
+  return prepared;
+}
+
+// Flies the ticket's segment with core, as a worker does.
+inline FlownSegment fly(const SegmentTicket& ticket) {
+  const std::unique_ptr<LinkSampler> sampler = ticket.world->make_exact_sampler();
+  FlownSegment flown;
+  flown.segment = ticket.mission->fly_segment(ticket.arm, *sampler);
+  flown.next_feasible_arms = ticket.mission->feasible_arms();
+  return flown;
+}
+
+template <class T>
+const T& as(const FleetEvent& event) {
+  return std::get<T>(event);
+}
+
+}  // namespace skylink::netsvc::testing
