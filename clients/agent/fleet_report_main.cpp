@@ -10,6 +10,7 @@
 #include "skylink/agent/fleet_report.hpp"
 #include "skylink/client/output_files.hpp"
 #include "skylink/client/scenario_arg.hpp"
+#include "skylink/client/version.hpp"
 #include "skylink/common/field_error.hpp"
 
 namespace {
@@ -45,10 +46,32 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "Scenario YAML for the default weights");
   app.add_option("--out", out, "Output folder")->required();
   app.add_flag("!--no-plot", plot, "Skip fleet_report.png");
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version",
+                       std::string("skylink-fleet-report ") + skylink::client::kVersion);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad command line is bad input, as in every tool.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   try {
-    const std::array<double, 4> w = weights_of(weights, config, learner);
+    // Every bad input at once: the two folders and the weights.
+    skylink::FieldErrors errors;
+    auto check_folder = [&errors](const char* option, const std::string& dir) {
+      if (!std::filesystem::is_directory(dir)) {
+        errors.push_back({option, dir, "an existing skylink-agent --out folder"});
+      }
+    };
+    check_folder("--learner", learner);
+    check_folder("--benchmark", benchmark);
+    std::array<double, 4> w{};
+    try {
+      w = weights_of(weights, config, learner);
+    } catch (const skylink::InputError& e) {
+      errors.insert(errors.end(), e.errors().begin(), e.errors().end());
+    }
+    if (!errors.empty()) throw skylink::InputError(std::move(errors));
     const auto comparison = skylink::agent::compare_fleets(
         skylink::agent::read_fleet_runs(learner), skylink::agent::read_fleet_runs(benchmark), w);
     std::printf("%s\n", skylink::agent::format_comparison(comparison).c_str());

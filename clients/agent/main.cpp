@@ -8,6 +8,7 @@
 
 #include "skylink/agent/agent_app.hpp"
 #include "skylink/client/stop_signals.hpp"
+#include "skylink/client/version.hpp"
 
 namespace {
 
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%^%l%$] %v");
 
   CLI::App app{"skylink-agent: UAV agents that learn their speed from skylink-netsvc's KPIs"};
-  app.set_version_flag("--version", "skylink-agent 0.1.0");
+  app.set_version_flag("--version", std::string("skylink-agent ") + skylink::client::kVersion);
   skylink::agent::AgentArgs args;
   skylink::agent::add_agent_options(app, args);
   bool quiet = false, verbose = false;

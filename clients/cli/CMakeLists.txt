@@ -4,6 +4,7 @@ add_library(skylink_cli_commands STATIC
   fly_command.cpp
   map_command.cpp
   map_plots.cpp
+  option_checks.cpp
   power_command.cpp
   probe_command.cpp
   run_command.cpp

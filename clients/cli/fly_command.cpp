@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "map_plots.hpp"
+#include "option_checks.hpp"
 #include "skylink/client/mission_outputs.hpp"
 #include "skylink/client/output_files.hpp"
 #include "skylink/client/scenario_arg.hpp"
@@ -45,7 +46,7 @@ void add_fly_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--policy", o->policy, "ucb | random | fixed:V | swucb | ducb | thompson")
       ->required();
   cmd->add_option("--seed", o->seed, "Mission seed (default: mission.seed of the scenario)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number())
       ->each([o](const std::string&) { o->seed_given = true; });
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_flag("!--no-plot", o->plot, "Skip trajectory.png");
@@ -86,8 +87,8 @@ void add_fly_command(CLI::App& app, int& exit_code) {
                    s.handovers, s.ho_rate_per_s, s.ho_rate_per_km, elapsed_s);
       if (o->plot) {
         const Grid grid = background_grid(world);
-        if (!plot_trajectory(grid, world.link_model().cells(), o->out, "samples.csv",
-                             "Mission path (green connected, red disconnected), policy " + spec.text)) {
+        if (!plot_trajectory(grid, world.link_model().cells(), o->out, "samples.csv", run.samples,
+                             "Mission path, policy " + spec.text)) {
           throw std::runtime_error("trajectory.png failed (see above); the CSV and JSON are written");
         }
       }

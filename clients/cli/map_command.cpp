@@ -26,6 +26,7 @@ struct MapOptions {
   std::vector<double> extent;  // xmin,xmax,ymin,ymax; empty: the scenario's area
   std::string out;
   unsigned threads = 0;  // 0: every core
+  bool plot = true;
 };
 
 GridSpec grid_spec(const MapOptions& o, const Scenario& scenario) {
@@ -90,6 +91,7 @@ void add_map_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--threads", o->threads, "Worker threads (default: every core)");
+  cmd->add_flag("!--no-plot", o->plot, "Skip coverage.png and cells.png");
   cmd->callback([o, &exit_code] {
     exit_code = run_command("map", [&] {
       const Scenario scenario = client::load_scenario_arg(o->config);
@@ -121,11 +123,15 @@ void add_map_command(CLI::App& app, int& exit_code) {
                              {"flown_km", s.flown_km},
                              {"compute_s", compute_s}};
       client::write_json_file(o->out + "/summary.json", summary);
-      const bool plotted = plot_coverage(grid, cells, o->out) && plot_serving_cells(grid, cells, o->out);
       spdlog::info("map: disconnected_fraction={:.4f} serving_cells={} handovers_per_km={:.3f} "
-                   "({:.2f} s for the grid); wrote {}/{{grid.csv,summary.json,coverage.png,cells.png}}",
+                   "({:.2f} s for the grid); wrote {}/{{grid.csv,summary.json}}",
                    s.disconnected_fraction, s.serving_cells, s.handovers_per_km, compute_s, o->out);
-      if (!plotted) throw std::runtime_error("plots failed (see above); the CSV and JSON are written");
+      if (o->plot) {
+        if (!plot_coverage(grid, cells, o->out) || !plot_serving_cells(grid, cells, o->out)) {
+          throw std::runtime_error("plots failed (see above); the CSV and JSON are written");
+        }
+        spdlog::info("map: wrote {}/{{coverage.png,cells.png}}", o->out);
+      }
     });
   });
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "skylink/client/gnuplot.hpp"
+#include "skylink/common/csv.hpp"
 #include "skylink/network/cells_csv.hpp"
 
 namespace skylink::cli {
@@ -114,17 +115,48 @@ bool plot_serving_cells(const Grid& grid, const Cells& cells, const std::string&
 }
 
 bool plot_trajectory(const Grid& grid, const Cells& cells, const std::string& dir,
-                     const std::string& samples_csv, const std::string& title) {
+                     const std::string& samples_csv, const std::vector<SampleRecord>& samples,
+                     const std::string& title) {
   write_cells_raster(grid, dir + "/trajectory_cells.rgb");
   write_sites(cells, dir + "/cells.csv");
-  const std::string script =
-      plot_header(grid, "trajectory.png", title) +
+  // Every cell colour is a light tint, one of them green: the path is a saturated green / red
+  // line over a black outline, so that it shows on any cell, and the markers have a black rim.
+  constexpr const char* kConnected = "#00d000";
+  constexpr const char* kDisconnected = "#ff2020";
+  constexpr const char* kStart = "#1f4fff";
+  constexpr const char* kEnd = "#ffd000";
+  std::string script = plot_header(grid, "trajectory.png", title);
+  script += fmt::format(
       "set datafile separator ','\n"
-      "set palette defined (0 '#006400', 1 '#e00000')\nset cbrange [0:1]\n"
-      "plot " + raster_source(grid, "trajectory_cells.rgb", "%uchar%uchar%uchar") +
-      " with rgbimage, \\\n"
-      "     'cells.csv' every ::1 using 3:4 with points pt 7 ps 0.5 lc rgb 'black', \\\n"
-      "     '" + samples_csv + "' every ::1 using 2:3:8 with lines lw 2.5 lc palette\n";
+      "set key top left box opaque font ',10' samplen 2.5 spacing 1.2\n"
+      "set palette defined (0 '{}', 1 '{}')\nset cbrange [0:1]\n",
+      kConnected, kDisconnected);
+  if (!samples.empty()) {
+    // The two ends as inline data, first row the start.
+    script += fmt::format("$ends << EOD\n{},{}\n{},{}\nEOD\n", format_number(samples.front().x_m),
+                          format_number(samples.front().y_m), format_number(samples.back().x_m),
+                          format_number(samples.back().y_m));
+  }
+  script += fmt::format(
+      "plot {} with rgbimage notitle, \\\n"
+      "     'cells.csv' every ::1 using 3:4 with points pt 7 ps 0.5 lc rgb 'black' title 'sites',"
+      " \\\n"
+      "     '{}' every ::1 using 2:3 with lines lw 6 lc rgb 'black' notitle, \\\n"
+      "     '{}' every ::1 using 2:3:8 with lines lw 3 lc palette notitle, \\\n"
+      "     NaN with lines lw 3 lc rgb '{}' title 'connected', \\\n"
+      "     NaN with lines lw 3 lc rgb '{}' title 'disconnected'",
+      raster_source(grid, "trajectory_cells.rgb", "%uchar%uchar%uchar"), samples_csv, samples_csv,
+      kConnected, kDisconnected);
+  if (!samples.empty()) {
+    script += fmt::format(
+        ", \\\n"
+        "     $ends every ::0::0 with points pt 7 ps 2.6 lc rgb 'black' notitle, \\\n"
+        "     $ends every ::0::0 with points pt 7 ps 1.9 lc rgb '{}' title 'start', \\\n"
+        "     $ends every ::1::1 with points pt 5 ps 2.6 lc rgb 'black' notitle, \\\n"
+        "     $ends every ::1::1 with points pt 5 ps 1.9 lc rgb '{}' title 'end'",
+        kStart, kEnd);
+  }
+  script += "\n";
   return client::write_and_run_gnuplot(dir + "/trajectory.gp", script);
 }
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "skylink/mission/segment_result.hpp"
 #include "skylink/network/cell.hpp"
 #include "skylink/radiomap/grid.hpp"
 
@@ -16,8 +18,10 @@ bool plot_coverage(const Grid& grid, const Cells& cells, const std::string& dir)
 bool plot_serving_cells(const Grid& grid, const Cells& cells, const std::string& dir);
 
 // Writes trajectory.png: the path of samples_csv (t_s,x_m,y_m,...,disconnected) over the
-// serving-cell map, green where connected and red where disconnected.
+// serving-cell map, green where connected and red where disconnected, outlined in black;
+// markers at the first and the last of `samples` (the rows of samples_csv), and a legend.
 bool plot_trajectory(const Grid& grid, const Cells& cells, const std::string& dir,
-                     const std::string& samples_csv, const std::string& title);
+                     const std::string& samples_csv, const std::vector<SampleRecord>& samples,
+                     const std::string& title);
 
 }  // namespace skylink::cli

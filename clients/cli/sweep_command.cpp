@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "skylink/client/output_files.hpp"
 #include "skylink/client/progress_bar.hpp"
 #include "skylink/client/scenario_arg.hpp"
@@ -60,7 +61,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--param", o->param, "beta_v | beta_h | beta_d | beta_p | c")->required();
   cmd->add_option("--values", o->values, "Comma-separated values")->required()->delimiter(',');
   cmd->add_option("--runs", o->runs, "Missions per value (seeds mission.seed, +1, ...)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number());
   cmd->add_option("--weights", o->weights, "a1,a2,a3,a4 of f (default: learning.objective_weights)")
       ->delimiter(',');
   cmd->add_option("--policies", o->policies, "Learners, comma-separated (random is always flown)")

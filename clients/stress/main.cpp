@@ -14,6 +14,7 @@
 #include <atomic>
 
 #include "skylink/client/stop_signals.hpp"
+#include "skylink/client/version.hpp"
 #include "skylink/common/field_error.hpp"
 #include "skylink/stress/coordinator.hpp"
 #include "skylink/stress/workers.hpp"
@@ -72,7 +73,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%n] [%^%l%$] %v");
 
   CLI::App app{"skylink-stress: load skylink-netsvc with a fleet of UAV agents and measure it"};
-  app.set_version_flag("--version", "skylink-stress 0.1.0");
+  app.set_version_flag("--version", std::string("skylink-stress ") + skylink::client::kVersion);
   skylink::stress::StressOptions options;
   std::int64_t t0_ns = 0;
   add_options(app, options, t0_ns);

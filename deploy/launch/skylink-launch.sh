@@ -5,7 +5,7 @@
 #   skylink-launch.sh [--dry-run] shard     --shard 1-5000 | --service-config FILE
 #                                           [--discovery IP:PORT] [--udp-only] [-- netsvc args]
 #   skylink-launch.sh [--dry-run] agents    --uavs 1-500 [--discovery IP:PORT] [--udp-only]
-#                                           [-- agent args]
+#                                           -- --out DIR [agent args]
 #
 # The launcher execs the program (same pid), so SIGTERM and SIGINT from systemd, a container
 # runtime or a shell reach it directly. --discovery sets ROS_DISCOVERY_SERVER, which makes
@@ -38,8 +38,9 @@ roles:
              behind `fastdds discovery`); default 0.0.0.0:11811
   shard      --shard IDS | --service-config FILE  [--discovery IP:PORT] [--udp-only]
              one skylink-netsvc serving only the uav_ids IDS (e.g. 1-5000)
-  agents     --uavs IDS [--discovery IP:PORT] [--udp-only]
-             one skylink-agent process hosting the UAVs IDS (e.g. 1-500)
+  agents     --uavs IDS [--discovery IP:PORT] [--udp-only] -- --out DIR [agent args]
+             one skylink-agent process hosting the UAVs IDS (e.g. 1-500), writing their
+             results to DIR (required: after --, or in SKYLINK_AGENT_ARGS)
 
   --discovery IP:PORT   sets ROS_DISCOVERY_SERVER (several servers: "ip1:p1;ip2:p2")
   --udp-only            UDPv4 only, no shared memory (hosts that share no /dev/shm)
@@ -225,11 +226,24 @@ shard)
   ;;
 agents)
   [[ -n $uavs ]] || die_usage "role agents needs --uavs IDS (e.g. 1-500)"
-  program=$(find_program SKYLINK_AGENT_BIN skylink-agent clients/agent/skylink-agent)
   read -r -a env_args <<<"${SKYLINK_AGENT_ARGS:-}"
   args=(--uavs "$uavs")
   ((udp_only)) && args+=(--udp-only)
   args+=("${env_args[@]}" "${extra[@]}")
+  # skylink-agent needs --out, the folder of its UAVs' results; there is no good default (a
+  # service's working folder may not be writable, and two processes must not share one), so
+  # the launcher names what is missing instead of starting a program that refuses to run.
+  # --help and --version need no folder.
+  has_out=0
+  for arg in "${args[@]}"; do
+    case "$arg" in
+    --out | --out=* | -h | --help | --version) has_out=1 ;;
+    esac
+  done
+  ((has_out)) ||
+    die_usage "role agents needs the agents' output folder: add '-- --out DIR'" \
+      "(or --out DIR in SKYLINK_AGENT_ARGS)"
+  program=$(find_program SKYLINK_AGENT_BIN skylink-agent clients/agent/skylink-agent)
   run "$program" "${args[@]}"
   ;;
 esac

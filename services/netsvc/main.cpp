@@ -1,12 +1,17 @@
 // skylink-netsvc: the network-side service. Validates UAV registrations, flies every accepted
 // UAV's mission segment by segment with core at the commanded speeds, and publishes one
-// LinkKpi per segment (docs/dds.md, "Service"). SIGINT / SIGTERM stop it cleanly (exit 0).
+// LinkKpi per segment (docs/dds.md, "Service"). SIGINT / SIGTERM stop it cleanly (exit 0); a
+// second signal during the stop ends it at once (exit 128 + signal).
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
+#include <condition_variable>
 #include <csignal>
 #include <exception>
+#include <mutex>
 
+#include "skylink/client/stop_signals.hpp"
+#include "skylink/client/version.hpp"
 #include "skylink/config/load_scenario.hpp"
 #include "skylink/netsvc/command_line.hpp"
 #include "skylink/netsvc/loggers.hpp"
@@ -17,15 +22,28 @@ namespace {
 constexpr int kExitConfig = 2;
 constexpr int kExitRuntime = 1;
 
-// SIGINT and SIGTERM are blocked in every thread (set before any thread starts) and taken
-// by sigwait in main: no work in a signal handler.
-sigset_t stop_signals() {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  return set;
-}
+// The first stop signal, handed from the signal thread (client::take_stop_signals) to main,
+// which does the stopping itself: no work in a signal handler nor in the signal thread.
+class StopRequest {
+ public:
+  void set(int signal_number) {
+    {
+      const std::lock_guard lock(mutex_);
+      signal_ = signal_number;
+    }
+    changed_.notify_all();
+  }
+  int wait() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return signal_ != 0; });
+    return signal_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  int signal_ = 0;
+};
 
 }  // namespace
 
@@ -34,9 +52,15 @@ int main(int argc, char** argv) {
   CLI::App app{
       "skylink-netsvc: computes the radio link KPIs of every registered UAV over DDS and flies "
       "its mission at the speeds its agent commands"};
+  app.set_version_flag("--version", std::string("skylink-netsvc ") + client::kVersion);
   netsvc::CommandLine command_line;
   netsvc::add_command_line(app, command_line);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad command line is a bad configuration.
+    return app.exit(e) == 0 ? 0 : kExitConfig;
+  }
 
   const auto level = spdlog::level::from_str(command_line.log_level);
   if (level == spdlog::level::off && command_line.log_level != "off") {
@@ -61,16 +85,17 @@ int main(int argc, char** argv) {
   netsvc::set_log_level(level);
   spdlog::set_level(level);
 
-  const sigset_t signals = stop_signals();
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // Before the service starts its threads, so that every one of them inherits the mask. A
+  // signal during configure or activate is kept and stops the service once it is active.
+  static StopRequest stop_request;
+  client::take_stop_signals([](int signal_number) { stop_request.set(signal_number); });
   auto log = netsvc::logger(netsvc::kNetsvcLog);
   try {
     netsvc::NetworkService service(config);
     service.configure();
     service.activate();
     log->info("ready: domain={} (SIGINT or SIGTERM to stop)", config.service.domain_id);
-    int signal_number = 0;
-    sigwait(&signals, &signal_number);
+    const int signal_number = stop_request.wait();
     log->info("signal={}: stopping", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
     service.deactivate();
     service.shutdown();

@@ -90,10 +90,27 @@ std::string CliTest::write(const std::string& name, const std::string& text) con
   return file(name);
 }
 
-CliResult CliTest::run(const std::vector<std::string>& args) const {
+std::string CliTest::fake_gnuplot_dir(const std::string& body) const {
+  std::filesystem::create_directories(path("fake-bin"));
+  const std::string gnuplot = write("fake-bin/gnuplot", "#!/bin/sh\n" + body + "\n");
+  std::filesystem::permissions(gnuplot, std::filesystem::perms::owner_all);
+  return file("fake-bin");
+}
+
+CliResult CliTest::run(const std::vector<std::string>& args,
+                       const std::vector<std::string>& env) const {
+  // In the test folder, so that a file a command creates by mistake is found and removed.
+  std::string command = "cd ";
+  append_quoted(command, dir_.string());
   // The radio map disk cache goes to the test folder, not the user's cache.
-  std::string command = "XDG_CACHE_HOME=";
+  command.append(" && XDG_CACHE_HOME=");
   append_quoted(command, file("cache"));
+  for (const std::string& e : env) {
+    const std::size_t eq = e.find('=');
+    command.push_back(' ');
+    command.append(e.substr(0, eq + 1));
+    append_quoted(command, e.substr(eq + 1));
+  }
   command.push_back(' ');
   append_quoted(command, SKYLINK_CLI);
   for (const std::string& a : args) {

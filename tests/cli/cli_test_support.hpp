@@ -43,9 +43,13 @@ class CliTest : public ::testing::Test {
   std::string write(const std::string& name, const std::string& text) const;
   std::string small_config() const { return write("small.yaml", kSmallScenarioYaml); }
 
-  // Runs `skylink args...` with stdout and stderr captured and XDG_CACHE_HOME set to the
-  // folder's "cache", where the radio map disk cache then lives.
-  CliResult run(const std::vector<std::string>& args) const;
+  // Runs `skylink args...` in the test folder, with stdout and stderr captured and
+  // XDG_CACHE_HOME set to the folder's "cache", where the radio map disk cache then lives.
+  // `env` ("NAME=value") is set for that run too, e.g. a PATH without gnuplot.
+  CliResult run(const std::vector<std::string>& args,
+                const std::vector<std::string>& env = {}) const;
+  // A folder of the test holding one executable `gnuplot`, a shell script with that body.
+  std::string fake_gnuplot_dir(const std::string& body) const;
 
  private:
   std::filesystem::path dir_;

@@ -22,7 +22,7 @@ TEST_F(CliHelp, TopLevelListsEverySubcommand) {
 TEST_F(CliHelp, EverySubcommandListsItsOptions) {
   const std::map<std::string, std::vector<std::string>> options{
       {"probe", {"--config", "--points", "--out"}},
-      {"map", {"--config", "--height", "--step", "--extent", "--out", "--threads"}},
+      {"map", {"--config", "--height", "--step", "--extent", "--out", "--threads", "--no-plot"}},
       {"power", {"--config", "--out"}},
       {"cells", {"--config", "--out"}},
       {"fly", {"--config", "--policy", "--seed", "--out", "--no-plot", "--exact"}},

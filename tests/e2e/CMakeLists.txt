@@ -19,6 +19,8 @@ endfunction()
 skylink_add_e2e_test(fleet_completes fleet_completes.sh)
 skylink_add_e2e_test(agent_sigkill agent_sigkill.sh)
 skylink_add_e2e_test(service_restart service_restart.sh)
+# SIGTERM / SIGINT stop the service cleanly; a second signal during the stop ends it at once.
+skylink_add_e2e_test(netsvc_signals netsvc_signals.sh)
 
 # skylink-stress end to end: a small fleet with a registration ramp and faulty agents (one
 # dies and must expire, one stalls, one lies). Its exit code is the verdict: 0 only if every

@@ -99,17 +99,27 @@ FleetComparison compare_fleets(const FleetRuns& learner, const FleetRuns& benchm
 
 std::array<double, 4> parse_weights(const std::string& text, const std::string& field) {
   const std::vector<std::string> items = split_csv_line(text);
-  const char* allowed = "four finite weights >= 0, not all 0, e.g. 0.25,0.25,0.25,0.25";
+  if (items.size() != 4) {
+    throw InputError({{field, text.empty() ? "no values" : std::to_string(items.size()) + " values",
+                       "4 values a1,a2,a3,a4"}});
+  }
+  // The checks and the messages of `skylink sweep --weights` (validate_sweep).
+  FieldErrors errors;
   std::array<double, 4> w{};
-  if (items.size() != 4) throw InputError({{field, text, allowed}});
   double sum = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
     const auto v = parse_csv_number(items[i]);
-    if (!v || !std::isfinite(*v) || *v < 0.0) throw InputError({{field, text, allowed}});
+    if (!v || !std::isfinite(*v) || *v < 0.0) {
+      errors.push_back({field, items[i], "each >= 0"});
+      continue;
+    }
     w[i] = *v;
     sum += *v;
   }
-  if (sum <= 0.0) throw InputError({{field, text, allowed}});
+  if (errors.empty() && std::abs(sum - 1.0) > 1e-9) {
+    errors.push_back({field, "sum " + format_number(sum), "four weights summing to 1"});
+  }
+  if (!errors.empty()) throw InputError(std::move(errors));
   return w;
 }
 

@@ -1,65 +1,22 @@
 #include "skylink/stress/child_process.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <csignal>
-#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
-#include <string_view>
 #include <thread>
 
-extern char** environ;
+#include "skylink/client/spawn.hpp"
 
 namespace skylink::stress {
-namespace {
-
-// environ without the variables `extra` sets, then `extra`; null-terminated.
-std::vector<char*> child_environment(const std::vector<std::string>& extra) {
-  std::vector<char*> env;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string_view entry(*e);
-    const bool replaced = std::any_of(extra.begin(), extra.end(), [&](const std::string& x) {
-      const std::size_t eq = x.find('=');
-      return entry.substr(0, entry.find('=')) == std::string_view(x).substr(0, eq);
-    });
-    if (!replaced) env.push_back(*e);
-  }
-  for (const std::string& x : extra) env.push_back(const_cast<char*>(x.c_str()));
-  env.push_back(nullptr);
-  return env;
-}
-
-}  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path,
                            const std::vector<std::string>& extra_env) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  std::vector<char*> env = child_environment(extra_env);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  // The child starts with the signals unblocked whatever this process blocks.
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-  const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), env.data());
-  posix_spawnattr_destroy(&attr);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
-  }
+  client::SpawnOptions options;
+  options.output_path = log_path;
+  options.extra_env = extra_env;
+  pid_ = client::spawn_process(argv, options);  // SpawnError is a std::runtime_error
 }
 
 ChildProcess::~ChildProcess() {

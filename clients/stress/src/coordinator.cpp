@@ -236,10 +236,14 @@ int run_coordinator(StressOptions o, const std::string& self_path,
           fmt::format("{} exited with {}", service_name(o, i), shards[i].exit_code));
     }
   }
-  write_report_files(report, o.out, o.plot);
+  const bool plotted = write_report_files(report, o.out, o.plot) && o.plot;
   std::fputs(format_report(report).c_str(), stdout);
   std::printf("  outputs        %s/{stress.json,summary.txt,timeline.csv%s}\n", o.out.c_str(),
-              o.plot ? ",stress.png" : "");
+              plotted ? ",stress.png" : "");
+  if (o.plot && !plotted) {
+    // Not part of the verdict, which is about the service: the exit code stays the verdict's.
+    spdlog::error("--plot: stress.png was not drawn (see above); the other outputs are written");
+  }
   return report.problems.empty() ? kExitPass : kExitProblems;
 }
 

@@ -266,7 +266,7 @@ std::string format_report(const StressReport& r) {
   return t;
 }
 
-void write_report_files(const StressReport& r, const std::string& out, bool plot) {
+bool write_report_files(const StressReport& r, const std::string& out, bool plot) {
   nlohmann::json j;
   const StressOptions& o = r.options;
   j["options"] = {{"uavs", o.uavs},
@@ -307,13 +307,17 @@ void write_report_files(const StressReport& r, const std::string& out, bool plot
   j["problems"] = r.problems;
   std::ofstream(out + "/stress.json") << j.dump(2) << '\n';
 
-  std::ofstream csv(out + "/timeline.csv");
-  csv << "t_s,segments_per_s,loop_p50_ms,loop_p99_ms\n";
-  for (const TimelineRow& row : r.timeline) {
-    csv << fmt::format("{},{},{},{}\n", row.t_s, row.segments, row.loop_p50_ms, row.loop_p99_ms);
+  {
+    // Closed before gnuplot reads it: a short run's rows would still be in the buffer.
+    std::ofstream csv(out + "/timeline.csv");
+    csv << "t_s,segments_per_s,loop_p50_ms,loop_p99_ms\n";
+    for (const TimelineRow& row : r.timeline) {
+      csv << fmt::format("{},{},{},{}\n", row.t_s, row.segments, row.loop_p50_ms, row.loop_p99_ms);
+    }
   }
   std::ofstream(out + "/summary.txt") << format_report(r);
-  if (!plot) return;
+  if (!plot) return true;
+  // Points as well as lines: a run of one second has one row, and a line needs two.
   const std::string script = fmt::format(
       "set terminal pngcairo size 1000,700 font ',10'\n"
       "set output 'stress.png'\n"
@@ -322,11 +326,11 @@ void write_report_files(const StressReport& r, const std::string& out, bool plot
       "set ylabel 'segments/s'\nset grid\nunset key\n"
       "plot 'timeline.csv' every ::1 using 1:2 with linespoints pt 7 ps 0.5\n"
       "set xlabel 'time since the first registration [s]'\nset ylabel 'loop [ms]'\nset key\n"
-      "plot 'timeline.csv' every ::1 using 1:3 with lines title 'p50', "
-      "'' every ::1 using 1:4 with lines title 'p99'\n"
+      "plot 'timeline.csv' every ::1 using 1:3 with linespoints pt 7 ps 0.5 title 'p50', "
+      "'' every ::1 using 1:4 with linespoints pt 7 ps 0.5 title 'p99'\n"
       "unset multiplot\n",
       o.uavs, o.procs, o.clock);
-  client::write_and_run_gnuplot(out + "/stress.gp", script);
+  return client::write_and_run_gnuplot(out + "/stress.gp", script);
 }
 
 }  // namespace skylink::stress

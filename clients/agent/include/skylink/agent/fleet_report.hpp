@@ -39,7 +39,8 @@ struct FleetComparison {
 FleetComparison compare_fleets(const FleetRuns& learner, const FleetRuns& benchmark,
                                const std::array<double, 4>& weights);
 
-// "0.25,0.25,0.25,0.25": four finite weights >= 0, not all 0. Throws InputError naming field.
+// "0.25,0.25,0.25,0.25": four finite weights >= 0 summing to 1 (within 1e-9), refused as
+// `skylink sweep --weights` refuses them. Throws InputError naming field, value and rule.
 std::array<double, 4> parse_weights(const std::string& text, const std::string& field);
 
 std::string format_comparison(const FleetComparison& c);  // the table that is printed

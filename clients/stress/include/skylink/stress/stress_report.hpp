@@ -71,6 +71,8 @@ StressReport build_report(const StressOptions& options, const std::vector<Worker
 std::map<std::string, std::uint64_t> last_dropped_counts(const std::string& service_log);
 
 std::string format_report(const StressReport& report);
-void write_report_files(const StressReport& report, const std::string& out, bool plot);
+// stress.json, summary.txt, timeline.csv and, with plot, stress.png. False when the plot was
+// asked for and not drawn (gnuplot missing or failing, logged); the other files are written.
+bool write_report_files(const StressReport& report, const std::string& out, bool plot);
 
 }  // namespace skylink::stress
