@@ -22,9 +22,10 @@ skylink_add_test(netsvc_lifecycle_test lifecycle_test.cpp LIBS skylink_netsvc_te
 # The service's internal parts (headers in services/netsvc/src).
 skylink_add_test(netsvc_internals_test internals_test.cpp LIBS skylink_netsvc)
 target_include_directories(netsvc_internals_test PRIVATE ${PROJECT_SOURCE_DIR}/services/netsvc/src)
-# The fleet's parts against fakes (fleet_fakes.hpp): no DDS, no sleeps.
+# The fleet's parts against fakes (fleet_fakes.hpp): no DDS, no sleeps (the test support library
+# only for its small scenario).
 foreach(part admission expiry_queue fleet_store kpi_hold)
-  skylink_add_test(netsvc_${part}_test ${part}_test.cpp LIBS skylink_netsvc)
+  skylink_add_test(netsvc_${part}_test ${part}_test.cpp LIBS skylink_netsvc_test_support)
   target_include_directories(netsvc_${part}_test
     PRIVATE ${PROJECT_SOURCE_DIR}/services/netsvc/src ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

@@ -15,6 +15,7 @@
 #include "fleet_store.hpp"
 #include "skylink/config/scenario.hpp"
 #include "skylink/mission/mission_world.hpp"
+#include "service_fixture.hpp"  // small_scenario(): 6 segments over a few cells, exact model
 
 namespace skylink::netsvc::testing {
 
@@ -64,31 +65,15 @@ inline dds::WriterGuid writer_guid(std::uint8_t participant, std::uint8_t entity
   return guid;
 }
 
-// A 300 m random-direction path in 6 segments over a few cells, speeds 1..20 m/s, exact link
-// model: a mission flies in milliseconds.
-inline Scenario tiny_scenario() {
-  Scenario s;
-  s.network.area_m = {2000.0, 2000.0};
-  s.radio_map.enabled = false;
-  s.uav.v_min_mps = 1.0;
-  s.uav.v_max_mps = 20.0;
-  s.uav.v_step_mps = 1.0;
-  s.mission.path_length_m = 300.0;
-  s.mission.segments = 6;
-  s.mission.leg_length_m = 100.0;
-  s.mission.sample_spacing_m = 2.0;
-  return s;
-}
-
 inline std::shared_ptr<const MissionWorld> tiny_world() {
-  static const auto world = std::make_shared<const MissionWorld>(tiny_scenario());
+  static const auto world = std::make_shared<const MissionWorld>(small_scenario());
   return world;
 }
 
 inline PreparedMission prepared_mission(std::uint64_t seed) {
   PreparedMission prepared;
   prepared.world = tiny_world();
-  prepared.identity.v_step_mps = tiny_scenario().uav.v_step_mps;
+  prepared.identity.v_step_mps = small_scenario().uav.v_step_mps;
   prepared.identity.rd_seed = seed;
   prepared.mission = std::make_shared<Mission>(prepared.world->make_mission(seed));
   return prepared;
