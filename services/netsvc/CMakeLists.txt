@@ -6,6 +6,7 @@ add_library(skylink_netsvc STATIC
   src/counters.cpp
   src/fleet_log.cpp
   src/fleet_store.cpp
+  src/fleet_text.cpp
   src/fleet_writers.cpp
   src/kpi_hold.cpp
   src/latency_window.cpp
@@ -13,7 +14,6 @@ add_library(skylink_netsvc STATIC
   src/network_service.cpp
   src/registration_check.cpp
   src/registration_desk.cpp
-  src/registry_text.cpp
   src/sampler_cache.cpp
   src/segment_flight.cpp
   src/service_config.cpp

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "registry_text.hpp"
+#include "fleet_text.hpp"
 #include "skylink/statusPubSubTypes.h"
 
 namespace skylink::netsvc {

@@ -1,6 +1,6 @@
 #include "fleet_log.hpp"
 
-#include "registry_text.hpp"
+#include "fleet_text.hpp"
 
 namespace skylink::netsvc {
 

@@ -6,7 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
-#include "registry_text.hpp"
+#include "fleet_text.hpp"
 #include "skylink/dds/kpi_translation.hpp"
 #include "skylink/netsvc/loggers.hpp"
 #include "skylink/statusPubSubTypes.h"

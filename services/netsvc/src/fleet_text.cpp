@@ -1,4 +1,4 @@
-#include "registry_text.hpp"
+#include "fleet_text.hpp"
 
 #include "skylink/statusPubSubTypes.h"
 
