@@ -11,9 +11,19 @@ std::string bounded_reason(const std::string& text) {
 
 }  // namespace
 
-msg::RegistrationStatus accepted_status(std::uint32_t uav_id, const MissionEcho& echo) {
+msg::RegistrationStatus status_key_sample(const StatusKey& key) {
   msg::RegistrationStatus status;
-  status.uav_id(uav_id);
+  status.uav_id(key.uav_id);
+  status.registration_writer(to_octets(key.registration_writer));
+  return status;
+}
+
+WriterGuid registration_writer_of(const msg::RegistrationStatus& status) {
+  return from_octets(status.registration_writer());
+}
+
+msg::RegistrationStatus accepted_status(const StatusKey& key, const MissionEcho& echo) {
+  msg::RegistrationStatus status = status_key_sample(key);
   status.accepted(true);
   status.reason_code(msg::REASON_OK);
   status.reason("");
@@ -24,10 +34,9 @@ msg::RegistrationStatus accepted_status(std::uint32_t uav_id, const MissionEcho&
   return status;
 }
 
-msg::RegistrationStatus rejected_status(std::uint32_t uav_id, std::uint16_t reason_code,
+msg::RegistrationStatus rejected_status(const StatusKey& key, std::uint16_t reason_code,
                                         const std::string& reason) {
-  msg::RegistrationStatus status;
-  status.uav_id(uav_id);
+  msg::RegistrationStatus status = status_key_sample(key);
   status.accepted(false);
   status.reason_code(reason_code);
   status.reason(bounded_reason(reason));

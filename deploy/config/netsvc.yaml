@@ -3,7 +3,7 @@
 # The models (network, link, power) come from the scenario file (--config, default: the
 # embedded paper scenario); the missions come from the agents' registrations. This file holds
 # only the `service:` section. Every key is optional (missing keys keep the defaults shown);
-# unknown keys are errors. Each key also has a command-line flag, which overrides this file:
+# unknown keys are errors. Most keys also have a command-line flag, which overrides this file:
 # skylink-netsvc --help lists them. A bad value is refused with its field, value and allowed
 # range, never clamped.
 service:
@@ -61,3 +61,41 @@ service:
   # Period of the one-line summary (UAVs by state, KPIs/s, commands/s, p50/p99 loop latency,
   # dropped commands by reason). 0 = no summary. Allowed [0, 86400] s. Flag: --summary-period.
   summary_period_s: 5.0
+
+  # Bounds on one registration; one over a bound is refused with REASON_INVALID_FIELD naming
+  # the registration field to change, its value and the range this service allows.
+  #
+  # The trajectory is built at registration and held for the whole flight, ~40 bytes a vertex.
+  # A path of waypoints has its points; the random-direction path is counted by its bound,
+  # 4 + path_length_m * (3 / leg_length_m + 1 / W + 1 / H) in the scenario's W x H area
+  # (legs, and the reflections or cuts at the area edge). 4096 (~160 KiB) is 4 times the
+  # protocol's 1024 waypoints; the paper's mission counts 38, the longest skylink-stress
+  # mission (10,000 segments of 50 m) 1671, and 4096 allows 1,228 km at the paper's 1 km
+  # legs. Allowed [16, 1000000]. No flag.
+  max_path_vertices: 4096
+
+  # Link samples of one segment, (path / segments) / sample_spacing_m: a segment is computed
+  # at once on one worker, so this bounds the time one command holds a worker, and the
+  # service's stop. A sample costs ~3 us through the radio map and up to ~90 us with the exact
+  # model at the lowest altitudes, so 5000 (100 times the paper's 50) is at most ~0.45 s per
+  # segment. Allowed [1, 1000000]. No flag.
+  max_segment_samples: 5000
+
+  # With the scenario's radio_map.enabled: the altitudes served. Each has a radio map, built
+  # (or read from radio_map.cache_dir) when the service starts, ~15-20 s and 58 MB each for
+  # the paper's area at 5 m; a registration at any other altitude_m is refused. [] = the
+  # scenario's uav.altitude_m only. At most 16, each in (22.5, 300], none twice. Without the
+  # radio map this is ignored: the exact model serves every altitude. No flag.
+  altitudes_m: []
+
+  # Bounds over all live UAVs together. The live UAVs one DDS participant (one agent process)
+  # may hold; one more from it is refused with REASON_CAPACITY naming this key, while other
+  # participants still fly: no participant can take the whole of max_uavs. 0 = max_uavs (no
+  # quota). Allowed [0, max_uavs]. No flag.
+  max_uavs_per_participant: 0
+
+  # The trajectory vertices (see max_path_vertices) of all live missions together: their
+  # memory, ~40 bytes a vertex. 10000000 (~400 MB) holds 26 full fleets of the paper's
+  # missions. One more is refused with REASON_CAPACITY naming this key. 0 = no bound. Allowed
+  # [0, 1000000000]. No flag.
+  max_live_path_vertices: 10000000

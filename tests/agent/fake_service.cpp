@@ -152,6 +152,8 @@ void FakeService::on_registration(fdds::DataReader& reader) {
       const std::lock_guard lock(mutex_);
       const dds::RegistrationTranslation t = dds::to_core(sample, scenario_.uav);
       status.uav_id(sample.uav_id());
+      // The answer's instance: this registration's writer (status.idl).
+      status.registration_writer(dds::to_octets(dds::writer_guid(info)));
       if (!t.ok() || rules_.reject.count(sample.uav_id()) > 0) {
         status.accepted(false);
         status.reason_code(msg::REASON_INVALID_FIELD);
@@ -199,6 +201,7 @@ void FakeService::on_command(fdds::DataReader& reader) {
         it->second.ended = true;
         expired.emplace();
         expired->uav_id(command.uav_id());
+        expired->registration_writer(it->second.accepted.registration_writer());
         expired->accepted(false);
         expired->reason_code(msg::REASON_EXPIRED);
         expired->reason("no valid command within the deadline (test rule)");

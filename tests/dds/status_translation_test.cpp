@@ -9,9 +9,17 @@
 namespace skylink::dds {
 namespace {
 
+WriterGuid some_writer() {
+  GuidOctets octets{};
+  for (std::size_t i = 0; i < octets.size(); ++i) octets[i] = static_cast<std::uint8_t>(i + 1);
+  return from_octets(octets);
+}
+
 TEST(StatusTranslation, AcceptedEchoesTheMission) {
-  const msg::RegistrationStatus status = accepted_status(17, MissionEcho{40, 1.0, 20.0, 0.5});
+  const msg::RegistrationStatus status =
+      accepted_status(StatusKey{17, some_writer()}, MissionEcho{40, 1.0, 20.0, 0.5});
   EXPECT_EQ(status.uav_id(), 17u);
+  EXPECT_EQ(registration_writer_of(status), some_writer());
   EXPECT_TRUE(status.accepted());
   EXPECT_EQ(status.reason_code(), msg::REASON_OK);
   EXPECT_EQ(status.reason().to_string(), "");
@@ -22,9 +30,10 @@ TEST(StatusTranslation, AcceptedEchoesTheMission) {
 }
 
 TEST(StatusTranslation, RejectedCarriesCodeAndReason) {
-  const msg::RegistrationStatus status =
-      rejected_status(3, msg::REASON_CAPACITY, "the service flies its maximum");
+  const msg::RegistrationStatus status = rejected_status(
+      StatusKey{3, some_writer()}, msg::REASON_CAPACITY, "the service flies its maximum");
   EXPECT_EQ(status.uav_id(), 3u);
+  EXPECT_EQ(registration_writer_of(status), some_writer());
   EXPECT_FALSE(status.accepted());
   EXPECT_EQ(status.reason_code(), msg::REASON_CAPACITY);
   EXPECT_EQ(status.reason().to_string(), "the service flies its maximum");
@@ -34,11 +43,28 @@ TEST(StatusTranslation, RejectedCarriesCodeAndReason) {
 
 TEST(StatusTranslation, ALongReasonIsCutVisibly) {
   const std::string exact(msg::MAX_REASON_LENGTH, 'x');
-  EXPECT_EQ(rejected_status(1, msg::REASON_INVALID_FIELD, exact).reason().to_string(), exact);
+  EXPECT_EQ(rejected_status(StatusKey{1, some_writer()}, msg::REASON_INVALID_FIELD, exact)
+                .reason()
+                .to_string(),
+            exact);
   const std::string text =
-      rejected_status(1, msg::REASON_INVALID_FIELD, exact + "y").reason().to_string();
+      rejected_status(StatusKey{1, some_writer()}, msg::REASON_INVALID_FIELD, exact + "y")
+          .reason()
+          .to_string();
   EXPECT_EQ(text.size(), msg::MAX_REASON_LENGTH);
   EXPECT_EQ(text, std::string(msg::MAX_REASON_LENGTH - 3, 'x') + "...");
+}
+
+// The 16 octets are the GUID as RTPS sends it: the prefix first, then the entity id.
+TEST(StatusTranslation, TheRegistrationWriterKeyIsTheWireGuid) {
+  const WriterGuid guid = some_writer();
+  const GuidOctets octets = to_octets(guid);
+  EXPECT_EQ(octets[0], guid.guidPrefix.value[0]);
+  EXPECT_EQ(octets[11], guid.guidPrefix.value[11]);
+  EXPECT_EQ(octets[12], guid.entityId.value[0]);
+  EXPECT_EQ(octets[15], guid.entityId.value[3]);
+  EXPECT_EQ(from_octets(octets), guid);
+  EXPECT_EQ(status_key_sample(StatusKey{9, guid}).registration_writer(), octets);
 }
 
 }  // namespace

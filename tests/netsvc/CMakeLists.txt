@@ -15,6 +15,8 @@ skylink_add_test(netsvc_config_test service_config_test.cpp LIBS skylink_netsvc)
 skylink_add_test(netsvc_registration_check_test registration_check_test.cpp LIBS skylink_netsvc)
 skylink_add_test(netsvc_registration_test registration_test.cpp
                  LIBS skylink_netsvc_test_support)
+skylink_add_test(netsvc_registration_limits_test registration_limits_test.cpp
+                 LIBS skylink_netsvc_test_support)
 skylink_add_test(netsvc_command_test command_test.cpp LIBS skylink_netsvc_test_support)
 skylink_add_test(netsvc_expiry_test expiry_test.cpp LIBS skylink_netsvc_test_support)
 skylink_add_test(netsvc_equivalence_test equivalence_test.cpp LIBS skylink_netsvc_test_support)

@@ -96,12 +96,43 @@ TEST(Admission, CapacityCountsLiveUavs) {
   EXPECT_EQ(decide_admission(over_finished), Admission::capacity);
 }
 
+// One participant cannot take the whole capacity: its quota comes after the fleet's capacity.
+TEST(Admission, AParticipantHoldsAtMostItsQuota) {
+  AdmissionFacts facts = fresh();
+  facts.max_uavs_per_participant = 3;
+  facts.participant_live_count = 2;
+  EXPECT_EQ(decide_admission(facts), Admission::new_mission);
+  facts.participant_live_count = 3;
+  EXPECT_EQ(decide_admission(facts), Admission::participant_quota);
+  facts.max_uavs_per_participant = 0;  // no quota
+  EXPECT_EQ(decide_admission(facts), Admission::new_mission);
+  // Its own identical registration is still answered again.
+  AdmissionFacts again = existing(UavState::flying, true, true);
+  again.max_uavs_per_participant = 1;
+  again.participant_live_count = 1;
+  EXPECT_EQ(decide_admission(again), Admission::answer_again);
+}
+
+TEST(Admission, TheLiveMissionsTogetherStayWithinTheirPathVertices) {
+  AdmissionFacts facts = fresh();
+  facts.max_live_path_vertices = 1000;
+  facts.live_path_vertices = 600;
+  facts.path_vertices = 400;
+  EXPECT_EQ(decide_admission(facts), Admission::new_mission);
+  facts.path_vertices = 401;
+  EXPECT_EQ(decide_admission(facts), Admission::fleet_cost);
+  facts.max_live_path_vertices = 0;  // no bound
+  EXPECT_EQ(decide_admission(facts), Admission::new_mission);
+}
+
 TEST(Admission, ReasonCodes) {
   EXPECT_EQ(admission_reason_code(Admission::shutting_down), msg::REASON_SHUTTING_DOWN);
   EXPECT_EQ(admission_reason_code(Admission::wrong_writer), msg::REASON_WRONG_WRITER);
   EXPECT_EQ(admission_reason_code(Admission::invalid_field), msg::REASON_INVALID_FIELD);
   EXPECT_EQ(admission_reason_code(Admission::conflicting), msg::REASON_CONFLICTING_REREGISTRATION);
   EXPECT_EQ(admission_reason_code(Admission::capacity), msg::REASON_CAPACITY);
+  EXPECT_EQ(admission_reason_code(Admission::participant_quota), msg::REASON_CAPACITY);
+  EXPECT_EQ(admission_reason_code(Admission::fleet_cost), msg::REASON_CAPACITY);
   EXPECT_EQ(admission_reason_code(Admission::answer_again), msg::REASON_OK);
   EXPECT_EQ(admission_reason_code(Admission::new_mission), msg::REASON_OK);
 }
@@ -118,6 +149,18 @@ TEST(Admission, ReasonTextsNameWhatDecided) {
             "uav_id 3 flies another mission that is not finished (flying, next segment 4)");
   EXPECT_EQ(admission_reason(Admission::capacity, 3, facts),
             "the service flies its maximum of 25 UAVs (service.max_uavs)");
+  facts.max_uavs_per_participant = 5;
+  facts.participant_live_count = 5;
+  const std::string quota = admission_reason(Admission::participant_quota, 3, facts);
+  EXPECT_NE(quota.find("flies 5 UAVs, its quota of 5 (service.max_uavs_per_participant)"),
+            std::string::npos)
+      << quota;
+  facts.path_vertices = 70;
+  facts.live_path_vertices = 950;
+  facts.max_live_path_vertices = 1000;
+  EXPECT_EQ(admission_reason(Admission::fleet_cost, 3, facts),
+            "uav_id 3 needs 70 path vertices; the live missions hold 950 of at most 1000 "
+            "(service.max_live_path_vertices)");
 }
 
 }  // namespace

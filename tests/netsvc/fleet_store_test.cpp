@@ -46,7 +46,7 @@ class FleetStoreTest : public ::testing::Test {
   void register_uav(std::uint32_t id, const dds::WriterGuid& writer = owner,
                     std::uint64_t seed = 1) {
     ASSERT_EQ(store.answer(request(id, writer)), Admission::new_mission);
-    store.admit(id, writer, prepared_mission(seed));
+    store.admit(request(id, writer), prepared_mission(seed));
   }
 
   FleetStore::CommandOutcome command(std::uint32_t id, std::uint32_t segment, double speed_mps,
@@ -349,6 +349,71 @@ TEST_F(FleetStoreTest, AnswersToRegistrations) {
   EXPECT_EQ(s.registrations_accepted, 4u);
   EXPECT_EQ(s.registrations_answered_again, 1u);
   EXPECT_EQ(s.rejected(msg::REASON_CAPACITY), 1u);
+}
+
+// Each answer goes to the instance of the registration it answers (status.idl): the owner's
+// acceptance and an intruder's rejection of the same uav_id are two instances, and only the
+// intruder's (loose) one is disposed after the linger.
+TEST_F(FleetStoreTest, StatusesNameTheRegistrationTheyAnswer) {
+  register_uav(1);
+  EXPECT_EQ(store.answer(request(1, intruder, true)), Admission::wrong_writer);
+  auto events = publisher.take();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(as<StatusAccepted>(events[0]).registration_writer, owner);
+  EXPECT_EQ(as<StatusRejected>(events[1]).registration_writer, intruder);
+  clock.advance(5s);
+  store.expire_due(clock.now());
+  events = publisher.take();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(as<StatusDisposed>(events[0]).uav_id, 1u);
+  EXPECT_EQ(as<StatusDisposed>(events[0]).registration_writer, intruder);
+  // The owner's flight ends on its own instance.
+  clock.advance(10s);
+  store.expire_due(clock.now());
+  events = publisher.take();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(as<StatusRejected>(events[0]).reason_code, msg::REASON_EXPIRED);
+  EXPECT_EQ(as<StatusRejected>(events[0]).registration_writer, owner);
+  clock.advance(5s);
+  store.expire_due(clock.now());
+  events = publisher.take();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(as<StatusDisposed>(events[0]).registration_writer, owner);
+}
+
+TEST_F(FleetStoreTest, AParticipantQuotaLeavesRoomForOthers) {
+  StoreLimits limits;
+  limits.max_uavs = 4;
+  limits.max_uavs_per_participant = 2;
+  store.set_limits(limits);
+  register_uav(1);
+  register_uav(2);
+  EXPECT_EQ(store.answer(request(3, writer_guid(1, 7))), Admission::participant_quota);
+  register_uav(3, intruder);  // another participant still flies
+  for (std::uint32_t seg = 0; seg < 6; ++seg) fly_segment(1, seg);  // 1 done: room again
+  register_uav(4);
+  EXPECT_EQ(stats().rejected(msg::REASON_CAPACITY), 1u);
+}
+
+TEST_F(FleetStoreTest, TheLiveMissionsShareABoundOfPathVertices) {
+  StoreLimits limits;
+  limits.max_uavs = 4;
+  limits.max_live_path_vertices = 100;
+  store.set_limits(limits);
+  RegistrationRequest big = request(1, owner);
+  big.path_vertices = 60;
+  ASSERT_EQ(store.answer(big), Admission::new_mission);
+  store.admit(big, prepared_mission(1));
+  RegistrationRequest second = request(2, intruder);
+  second.path_vertices = 41;
+  EXPECT_EQ(store.answer(second), Admission::fleet_cost);
+  second.path_vertices = 40;
+  EXPECT_EQ(store.answer(second), Admission::new_mission);
+  // A finished mission gives its samples back.
+  clock.advance(10s);
+  store.expire_due(clock.now());
+  second.path_vertices = 100;
+  EXPECT_EQ(store.answer(second), Admission::new_mission);
 }
 
 TEST_F(FleetStoreTest, ANewMissionReplacesAFinishedOne) {

@@ -1,12 +1,17 @@
-// check_registration: every protocol rule names its field; the mission plan and identity.
+// check_registration: every protocol rule names its field; the service's limits on one
+// registration (path vertices, samples per segment, served altitudes) and its cost; the
+// mission plan and identity.
 #include "skylink/netsvc/registration_check.hpp"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "skylink/dds/registration_translation.hpp"
 #include "skylink/mission/mission_plan.hpp"
@@ -188,6 +193,201 @@ TEST(RegistrationCheck, SeveralErrorsAtOnce) {
   r.prb_uav(0);
   EXPECT_THAT(fields(r), ElementsAre("registration.altitude_m", "registration.v_step_mps",
                                      "registration.prb_uav"));
+}
+
+// The one error of `check`, which must be about `field`.
+FieldError only_error(const RegistrationCheck& check, const std::string& field) {
+  EXPECT_EQ(check.errors.size(), 1u) << format_errors(check.errors);
+  if (check.errors.empty()) return {};
+  EXPECT_EQ(check.errors[0].field, field);
+  return check.errors[0];
+}
+
+TEST(RegistrationLimits, SamplesOfOneSegment) {
+  RegistrationLimits limits;
+  limits.max_segment_samples = 100;
+  msg::Registration r = good_registration(base_scenario());  // segments of 300 / 6 = 50 m
+  r.sample_spacing_m(0.5);                                   // 100 samples a segment
+  EXPECT_TRUE(check_registration(r, base_scenario(), limits).ok());
+  EXPECT_EQ(registration_cost_samples(r), 100u);
+  r.sample_spacing_m(std::nextafter(0.5, 0.0));  // just over 100
+  const FieldError e =
+      only_error(check_registration(r, base_scenario(), limits), "registration.sample_spacing_m");
+  EXPECT_EQ(e.value, "0.49999999999999994");
+  EXPECT_EQ(e.allowed,
+            "[0.5, 50] (at most 100 link samples per segment, service.max_segment_samples)");
+
+  // An explicit path: its polyline length, here 300 m as well.
+  r.waypoints() = {point(0.0, 0.0), point(200.0, 0.0), point(200.0, 100.0)};
+  EXPECT_EQ(registration_cost_samples(r), 101u);
+  only_error(check_registration(r, base_scenario(), limits), "registration.sample_spacing_m");
+  r.sample_spacing_m(0.5);
+  EXPECT_TRUE(check_registration(r, base_scenario(), limits).ok());
+
+  // The default bound, 5000 samples: 1 cm on 50 m segments, not less.
+  r = good_registration(base_scenario());
+  EXPECT_EQ(registration_cost_samples(r), 25u);  // the scenario's mission: 50 m / 2 m
+  r.sample_spacing_m(0.01);
+  EXPECT_TRUE(check_registration(r, base_scenario()).ok());
+  r.sample_spacing_m(0.0099);
+  EXPECT_NE(only_error(check_registration(r, base_scenario()), "registration.sample_spacing_m")
+                .allowed.find("at most 5000 link samples per segment"),
+            std::string::npos);
+}
+
+TEST(RegistrationLimits, TheIssuesLongSegmentIsRefused) {
+  // 10^8 samples, all in one segment: within the old per-path guard.
+  msg::Registration r = good_registration(base_scenario());
+  r.path_length_m(1e5);
+  r.leg_length_m(1e5);
+  r.segments(1);
+  r.sample_spacing_m(1e-3);
+  EXPECT_EQ(registration_cost_samples(r), 100'000'000u);
+  only_error(check_registration(r, base_scenario()), "registration.sample_spacing_m");
+}
+
+TEST(RegistrationLimits, VerticesOfTheRandomDirectionPath) {
+  const Scenario s = base_scenario();  // a 2000 m x 2000 m area, legs of 100 m
+  RegistrationLimits limits;
+  limits.max_path_vertices = 35;
+  // 4 + L (3 / 100 + 1 / 2000 + 1 / 2000) <= 35
+  const double max_path_m = 31.0 / (3.0 / 100.0 + 1.0 / 2000.0 + 1.0 / 2000.0);
+  EXPECT_NEAR(max_path_m, 1000.0, 1e-9);
+  msg::Registration r = good_registration(s);
+  r.path_length_m(max_path_m);
+  EXPECT_TRUE(check_registration(r, s, limits).ok())
+      << format_errors(check_registration(r, s, limits).errors);
+  r.path_length_m(std::nextafter(max_path_m, 2.0 * max_path_m));
+  const FieldError e = only_error(check_registration(r, s, limits), "registration.path_length_m");
+  EXPECT_EQ(e.value, fmt::format("{}", r.path_length_m()));
+  EXPECT_EQ(e.allowed, fmt::format("(0, {}] for leg_length_m 100 in a 2000 x 2000 m area (at "
+                                   "most 35 path vertices, service.max_path_vertices)",
+                                   max_path_m));
+
+  r.path_length_m(900.0);
+  EXPECT_EQ(registration_path_vertices(r, s.network.area_m), 32u);  // 4 + 900 * 0.031 = 31.9
+
+  // The issue's million legs, and one leg bouncing between the edges 5 * 10^8 times: the
+  // default bound refuses both (the old guard counted only legs).
+  r = good_registration(s);
+  r.path_length_m(1e6);
+  r.leg_length_m(1.0);
+  r.segments(1000);
+  r.sample_spacing_m(1.0);
+  only_error(check_registration(r, s), "registration.path_length_m");
+  r.path_length_m(1e12);
+  r.leg_length_m(1e12);
+  r.segments(1);
+  r.sample_spacing_m(1e12);
+  only_error(check_registration(r, s), "registration.path_length_m");
+}
+
+TEST(RegistrationLimits, TheVertexBoundHoldsForBuiltPaths) {
+  // Short legs (the leg term), and long legs in a small area: most vertices are reflections
+  // or cuts at the edges (the area term).
+  Scenario s = base_scenario();
+  s.mission.path_length_m = 1e5;
+  s.mission.segments = 100;
+  s.mission.sample_spacing_m = 10.0;
+  const MissionWorld world(s);
+  RegistrationLimits limits;
+  limits.max_path_vertices = kMaxPathVertices;
+  for (const double leg_m : {50.0, 1e3, 1e5}) {
+    for (const char* boundary : {"reflect", "redraw"}) {
+      s.mission.leg_length_m = leg_m;
+      s.mission.boundary = boundary;
+      for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        s.mission.seed = seed;
+        const msg::Registration r = good_registration(s);
+        const RegistrationCheck check = check_registration(r, s, limits);
+        ASSERT_TRUE(check.ok()) << format_errors(check.errors);
+        const MissionPlan plan = make_registration_plan(world, check.registration);
+        EXPECT_LE(plan.trajectory->vertices().size(),
+                  registration_path_vertices(r, s.network.area_m))
+            << "leg " << leg_m << " m, " << boundary << ", seed " << seed;
+      }
+    }
+  }
+}
+
+TEST(RegistrationLimits, PointsOfAnExplicitPath) {
+  RegistrationLimits limits;
+  limits.max_path_vertices = 16;
+  msg::Registration r = good_registration(base_scenario());
+  for (int i = 0; i < 16; ++i) r.waypoints().push_back(point(20.0 * i, 0.0));
+  EXPECT_TRUE(check_registration(r, base_scenario(), limits).ok());
+  EXPECT_EQ(registration_path_vertices(r, base_scenario().network.area_m), 16u);
+  r.waypoints().push_back(point(320.0, 0.0));
+  const FieldError e =
+      only_error(check_registration(r, base_scenario(), limits), "registration.waypoints");
+  EXPECT_EQ(e.value, "17 points");
+  EXPECT_EQ(e.allowed, "2 to 16 points (service.max_path_vertices)");
+  // The default bound holds the protocol's longest path.
+  r.waypoints().assign(msg::MAX_WAYPOINTS, point(0.0, 0.0));
+  for (std::size_t i = 0; i < r.waypoints().size(); ++i) r.waypoints()[i].x_m(double(i));
+  EXPECT_TRUE(check_registration(r, base_scenario()).ok());
+}
+
+TEST(RegistrationLimits, OnlyTheServedAltitudes) {
+  RegistrationLimits limits;
+  limits.altitudes_m = {150.0, 120.0};
+  msg::Registration r = good_registration(base_scenario());
+  for (const double served : {150.0, 120.0}) {
+    r.altitude_m(served);
+    EXPECT_TRUE(check_registration(r, base_scenario(), limits).ok()) << served;
+  }
+  r.altitude_m(150.001);
+  const FieldError e =
+      only_error(check_registration(r, base_scenario(), limits), "registration.altitude_m");
+  EXPECT_EQ(e.value, "150.001");
+  EXPECT_EQ(e.allowed, "one of [150, 120] (service.altitudes_m, the altitudes with a radio map)");
+  EXPECT_EQ(e.to_string(),
+            "registration.altitude_m: got 150.001, allowed one of [150, 120] "
+            "(service.altitudes_m, the altitudes with a radio map)");
+  // Out of the model's range the range is the one error.
+  r.altitude_m(301.0);
+  EXPECT_EQ(
+      only_error(check_registration(r, base_scenario(), limits), "registration.altitude_m").allowed,
+      "(22.5, 300] (TR 36.777 UMa-AV)");
+  // No served list (no radio map): every altitude of the model.
+  r.altitude_m(150.001);
+  EXPECT_TRUE(check_registration(r, base_scenario(), RegistrationLimits{}).ok());
+}
+
+TEST(RegistrationLimits, FromTheServiceConfiguration) {
+  NetsvcConfig config;  // the paper scenario, radio map on, at 150 m
+  config.service.max_path_vertices = 100;
+  config.service.max_segment_samples = 7;
+  RegistrationLimits limits = registration_limits(config);
+  EXPECT_EQ(limits.max_path_vertices, 100u);
+  EXPECT_EQ(limits.max_segment_samples, 7u);
+  EXPECT_EQ(limits.altitudes_m, (std::vector<double>{150.0}));  // the scenario's altitude
+  config.service.altitudes_m = {100.0, 200.0};
+  EXPECT_EQ(registration_limits(config).altitudes_m, (std::vector<double>{100.0, 200.0}));
+  config.scenario.radio_map.enabled = false;  // the exact model: no altitude rule
+  EXPECT_TRUE(registration_limits(config).altitudes_m.empty());
+  // The defaults are the service section's.
+  const RegistrationLimits defaults;
+  EXPECT_EQ(defaults.max_path_vertices, ServiceConfig{}.max_path_vertices);
+  EXPECT_EQ(defaults.max_segment_samples, ServiceConfig{}.max_segment_samples);
+}
+
+TEST(RegistrationCost, SaturatesForWhatTheCheckRefuses) {
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  const Scenario s = base_scenario();
+  msg::Registration r = good_registration(s);
+  EXPECT_EQ(registration_path_vertices(r, s.network.area_m), 14u);  // 4 + 300 * 0.031
+  r.segments(0);
+  EXPECT_EQ(registration_cost_samples(r), kMax);
+  r = good_registration(s);
+  r.sample_spacing_m(kNaN);
+  EXPECT_EQ(registration_cost_samples(r), kMax);
+  r = good_registration(s);
+  r.leg_length_m(0.0);
+  EXPECT_EQ(registration_path_vertices(r, s.network.area_m), kMax);
+  r.path_length_m(kInf);
+  r.leg_length_m(1.0);
+  EXPECT_EQ(registration_path_vertices(r, s.network.area_m), kMax);
 }
 
 TEST(RegistrationPlan, EqualsTheScenarioMission) {

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,11 @@ TEST(ServiceConfig, DefaultsAreValid) {
   EXPECT_EQ(c.done_linger_s, 5.0);
   EXPECT_EQ(c.max_uavs, 10'000);
   EXPECT_EQ(c.summary_period_s, 5.0);
+  EXPECT_EQ(c.max_path_vertices, 4096u);
+  EXPECT_EQ(c.max_segment_samples, 5000u);
+  EXPECT_TRUE(c.altitudes_m.empty());
+  EXPECT_EQ(c.max_uavs_per_participant, 0);
+  EXPECT_EQ(c.max_live_path_vertices, 10'000'000u);
   EXPECT_GE(effective_worker_threads(c), 1);
 }
 
@@ -52,6 +59,11 @@ TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
   EXPECT_EQ(c.worker_threads, d.worker_threads);
   EXPECT_EQ(c.max_uavs, d.max_uavs);
   EXPECT_EQ(c.summary_period_s, d.summary_period_s);
+  EXPECT_EQ(c.max_path_vertices, d.max_path_vertices);
+  EXPECT_EQ(c.max_segment_samples, d.max_segment_samples);
+  EXPECT_EQ(c.altitudes_m, d.altitudes_m);
+  EXPECT_EQ(c.max_uavs_per_participant, d.max_uavs_per_participant);
+  EXPECT_EQ(c.max_live_path_vertices, d.max_live_path_vertices);
   EXPECT_TRUE(validate_service_config(c).empty());
 }
 
@@ -70,6 +82,11 @@ service:
   worker_threads: 3
   max_uavs: 500
   summary_period_s: 1.5
+  max_path_vertices: 20000
+  max_segment_samples: 800
+  altitudes_m: [150, 120.5]
+  max_uavs_per_participant: 50
+  max_live_path_vertices: 123456
 )");
   ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
   const ServiceConfig& c = load.config;
@@ -84,6 +101,11 @@ service:
   EXPECT_EQ(c.worker_threads, 3);
   EXPECT_EQ(c.max_uavs, 500);
   EXPECT_EQ(c.summary_period_s, 1.5);
+  EXPECT_EQ(c.max_path_vertices, 20'000u);
+  EXPECT_EQ(c.max_segment_samples, 800u);
+  EXPECT_EQ(c.altitudes_m, (std::vector<double>{150.0, 120.5}));
+  EXPECT_EQ(c.max_uavs_per_participant, 50);
+  EXPECT_EQ(c.max_live_path_vertices, 123'456u);
   EXPECT_EQ(effective_worker_threads(c), 3);
 }
 
@@ -165,6 +187,11 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   c.worker_threads = 7;
   c.max_uavs = 123;
   c.summary_period_s = 0.0;
+  c.max_path_vertices = 777;
+  c.max_segment_samples = 1;
+  c.altitudes_m = {150.0, 100.0 / 3.0};
+  c.max_uavs_per_participant = 12;
+  c.max_live_path_vertices = 4321;
   const ServiceConfigLoad load = parse_service_config_text(service_config_to_yaml(c));
   ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
   EXPECT_EQ(load.config.domain_id, c.domain_id);
@@ -176,6 +203,108 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   EXPECT_EQ(load.config.command_deadline_s, c.command_deadline_s);
   EXPECT_EQ(load.config.worker_threads, c.worker_threads);
   EXPECT_EQ(load.config.max_uavs, c.max_uavs);
+  EXPECT_EQ(load.config.max_path_vertices, c.max_path_vertices);
+  EXPECT_EQ(load.config.max_segment_samples, c.max_segment_samples);
+  EXPECT_EQ(load.config.altitudes_m, c.altitudes_m);
+  EXPECT_EQ(load.config.max_uavs_per_participant, c.max_uavs_per_participant);
+  EXPECT_EQ(load.config.max_live_path_vertices, c.max_live_path_vertices);
+  // No altitudes: an empty list, read back as none.
+  c.altitudes_m.clear();
+  const ServiceConfigLoad empty = parse_service_config_text(service_config_to_yaml(c));
+  ASSERT_TRUE(empty.errors.empty()) << format_errors(empty.errors);
+  EXPECT_TRUE(empty.config.altitudes_m.empty());
+}
+
+TEST(ServiceConfig, RegistrationBoundsAreCheckedWithValueAndAllowedRange) {
+  const auto errors_of = [](const ServiceConfig& c) { return validate_service_config(c); };
+  ServiceConfig c;
+  c.max_path_vertices = 16;
+  c.max_segment_samples = 1;
+  c.altitudes_m = {22.6, 300.0};
+  EXPECT_TRUE(errors_of(c).empty()) << format_errors(errors_of(c));
+  c.max_path_vertices = 1'000'000;
+  c.max_segment_samples = 1'000'000;
+  EXPECT_TRUE(errors_of(c).empty()) << format_errors(errors_of(c));
+
+  for (const std::uint32_t bad : {15u, 1'000'001u}) {
+    ServiceConfig v;
+    v.max_path_vertices = bad;
+    const FieldErrors errors = errors_of(v);
+    ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+    EXPECT_EQ(errors[0].field, "service.max_path_vertices");
+    EXPECT_EQ(errors[0].value, std::to_string(bad));
+    EXPECT_EQ(errors[0].allowed, "[16, 1000000]");
+  }
+  for (const std::uint32_t bad : {0u, 1'000'001u}) {
+    ServiceConfig v;
+    v.max_segment_samples = bad;
+    const FieldErrors errors = errors_of(v);
+    ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+    EXPECT_EQ(errors[0].field, "service.max_segment_samples");
+    EXPECT_EQ(errors[0].value, std::to_string(bad));
+    EXPECT_EQ(errors[0].allowed, "[1, 1000000]");
+  }
+
+  ServiceConfig v;
+  v.altitudes_m = {150.0, 22.5, 300.5, std::numeric_limits<double>::quiet_NaN(), 150.0};
+  const FieldErrors errors = errors_of(v);
+  ASSERT_EQ(errors.size(), 4u) << format_errors(errors);
+  EXPECT_EQ(errors[0].to_string(),
+            "service.altitudes_m[1]: got 22.5, allowed (22.5, 300] (TR 36.777 UMa-AV)");
+  EXPECT_EQ(errors[1].field, "service.altitudes_m[2]");
+  EXPECT_EQ(errors[2].field, "service.altitudes_m[3]");
+  EXPECT_EQ(errors[3].to_string(),
+            "service.altitudes_m[4]: got 150, allowed an altitude not listed before");
+  v.altitudes_m.clear();
+  for (int i = 0; i < 17; ++i) v.altitudes_m.push_back(100.0 + i);
+  const FieldErrors too_many = errors_of(v);
+  const FieldError* many = find_field(too_many, "service.altitudes_m");
+  ASSERT_NE(many, nullptr);
+  EXPECT_EQ(many->value, "17 altitudes");
+  EXPECT_EQ(many->allowed, "at most 16 (one radio map each)");
+  v.altitudes_m.pop_back();
+  EXPECT_TRUE(errors_of(v).empty());
+}
+
+TEST(ServiceConfig, FleetBoundsAreCheckedWithValueAndAllowedRange) {
+  ServiceConfig c;
+  c.max_uavs = 100;
+  c.max_uavs_per_participant = 101;
+  c.max_live_path_vertices = 1'000'000'001;
+  const FieldErrors errors = validate_service_config(c);
+  ASSERT_EQ(errors.size(), 2u) << format_errors(errors);
+  EXPECT_EQ(errors[0].field, "service.max_uavs_per_participant");
+  EXPECT_EQ(errors[0].value, "101");
+  EXPECT_EQ(errors[0].allowed, "[0, max_uavs = 100] (0 = max_uavs)");
+  EXPECT_EQ(errors[1].field, "service.max_live_path_vertices");
+  EXPECT_EQ(errors[1].allowed, "[0, 1000000000] (0 = no bound)");
+  c.max_uavs_per_participant = 100;
+  c.max_live_path_vertices = 0;
+  EXPECT_TRUE(validate_service_config(c).empty());
+}
+
+TEST(ServiceConfig, RegistrationBoundsInYaml) {
+  const ServiceConfigLoad load = parse_service_config_text(R"(
+service:
+  max_path_vertices: 15
+  max_segment_samples: many
+  altitudes_m: [150, high]
+)");
+  const FieldError* vertices = find_field(load.errors, "service.max_path_vertices");
+  ASSERT_NE(vertices, nullptr) << format_errors(load.errors);
+  EXPECT_EQ(vertices->allowed, "an integer in [16, 1000000]");
+  EXPECT_TRUE(has_field(load.errors, "service.max_segment_samples"));
+  const FieldError* altitude = find_field(load.errors, "service.altitudes_m[1]");
+  ASSERT_NE(altitude, nullptr) << format_errors(load.errors);
+  EXPECT_EQ(altitude->value, "high");
+  EXPECT_EQ(altitude->allowed, "a number");
+  const ServiceConfigLoad scalar = parse_service_config_text("service:\n  altitudes_m: 150\n");
+  const FieldError* list = find_field(scalar.errors, "service.altitudes_m");
+  ASSERT_NE(list, nullptr) << format_errors(scalar.errors);
+  EXPECT_EQ(list->allowed, "a list of numbers, e.g. [150, 120]");
+  const ServiceConfigLoad none = parse_service_config_text("service:\n  altitudes_m:\n");
+  EXPECT_TRUE(none.errors.empty()) << format_errors(none.errors);
+  EXPECT_TRUE(none.config.altitudes_m.empty());
 }
 
 CommandLine parse(std::vector<std::string> args) {

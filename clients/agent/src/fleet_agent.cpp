@@ -69,6 +69,7 @@ FleetOutcome FleetAgent::run(const std::function<void(const FleetProgress&)>& pr
       seen = m.wake_epoch;
     }
     m.flush_deferred();
+    m.flush_held_restarts();
     m.check_timeouts();
     const auto now = Clock::now();
     if (progress && now >= next_progress) {
@@ -145,8 +146,20 @@ FleetProgress FleetAgent::progress() const {
 
 FleetCounters FleetAgent::counters() const {
   const Impl& m = *impl_;
-  return {m.kpi_samples,    m.kpi_foreign,  m.kpi_ignored, m.status_samples,
-          m.status_foreign, m.status_stale, m.commands,    m.commands_deferred};
+  FleetCounters c;
+  c.kpi_samples = m.kpi_samples;
+  c.kpi_foreign = m.kpi_foreign;
+  c.kpi_ignored = m.kpi_ignored;
+  c.status_samples = m.status_samples;
+  c.status_foreign = m.status_foreign;
+  c.status_stale = m.status_stale;
+  c.commands = m.commands;
+  c.commands_deferred = m.commands_deferred;
+  c.status_not_ours = m.status_not_ours;
+  c.status_impostor = m.status_impostor;
+  c.kpi_impostor = m.kpi_impostor;
+  c.restarts_held = m.restarts_held;
+  return c;
 }
 
 std::vector<UavResult> FleetAgent::results() const {

@@ -10,6 +10,7 @@
 #include "skylink/agent/uav_filter.hpp"
 #include "skylink/agent/uav_ids.hpp"
 #include "skylink/dds/return_code.hpp"
+#include "skylink/dds/status_translation.hpp"
 #include "skylink/dds/take_all.hpp"
 #include "skylink/dds/topic_traits.hpp"
 #include "skylink/dds/writer_identity.hpp"
@@ -76,6 +77,7 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   command_options.mask = fdds::StatusMask::publication_matched();
   command_writer = &participant->create_writer(dds::TopicId::speed_command, command_options);
   registration_writer = &participant->create_writer(dds::TopicId::registration);
+  registration_writer_guid = registration_writer->guid();
   agent_logger()->debug("uavs={}: filter \"{}\"", format_uav_ids(config.uav_ids),
                         filter.expression);
 }
@@ -141,6 +143,13 @@ void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
           return;
         }
         with_slot(*slot, [&](Pending& pending) {
+          // Only the service that accepted the flight speaks for it: a KPI from any other
+          // participant (a forged one) is not acted on and does not count as heard.
+          if (slot->accepted_once &&
+              !dds::same_participant(dds::writer_guid(info), slot->status_writer)) {
+            ++kpi_impostor;
+            return;
+          }
           slot->last_heard = Clock::now();
           if (config.on_loop && slot->command_written != Clock::time_point{} &&
               slot->command_segment == sample.segment_index()) {
@@ -189,6 +198,12 @@ void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& 
                                      const fdds::SampleInfo& info, Pending& pending) {
   UavAgent& agent = slot.agent;
   if (is_terminal(agent.state())) return;
+  // Each status instance answers one registration writer (status.idl): the answers to other
+  // participants' registrations of this uav_id are theirs, whatever they say.
+  if (!dds::same_writer(dds::registration_writer_of(status), registration_writer_guid)) {
+    ++status_not_ours;
+    return;
+  }
   const double written_at_s = seconds_of(info.source_timestamp);
   const dds::WriterGuid writer = dds::writer_guid(info);
 
@@ -208,26 +223,107 @@ void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& 
   }
 
   // Registered or flying.
-  slot.last_heard = Clock::now();
+  const bool from_our_service = dds::same_participant(writer, slot.status_writer);
   if (!status.accepted()) {
-    agent.on_status(status);  // EXPIRED, or the service withdrew the UAV
+    // EXPIRED, or the service withdrew the UAV: only the service flying it can say so.
+    if (!from_our_service) {
+      ++status_impostor;
+      agent_logger()->warn(
+          "uav={}: ignoring a rejection (code={}) from {}, not from the service "
+          "that accepted the flight ({})",
+          agent.uav_id(), status.reason_code(), dds::to_string(writer),
+          dds::to_string(slot.status_writer));
+      return;
+    }
+    slot.last_heard = Clock::now();
+    agent.on_status(status);
     return;
   }
-  if (written_at_s <= slot.last_status_at_s && dds::same_writer(writer, slot.status_writer)) {
-    return;  // the answer acted on already, delivered again
+  if (from_our_service) {
+    slot.last_heard = Clock::now();
+    if (written_at_s <= slot.last_status_at_s) return;  // acted on already, delivered again
+    // A newer acceptance from the same service: it let the UAV go and took the registration
+    // again, and waits for segment 0; the flight starts over.
+    restart_flight(slot, status, writer, written_at_s, pending);
+    return;
   }
-  // A newer acceptance: a service took the registration again (a restarted one gets it
-  // TRANSIENT_LOCAL) and waits for segment 0, so the flight starts over. The agent cannot wait
-  // for the old instances' disposal to tell: content-filtered readers never receive disposes
-  // in Fast DDS 2.9.
+  // An acceptance from another service: a restarted one (it gets the registration
+  // TRANSIENT_LOCAL and waits for segment 0), or an impostor. While the service that accepted
+  // the flight still has its status writer matched, it is alive and flying the UAV: the other
+  // acceptance is held, and acted on only once that writer is gone (flush_held_restarts).
+  if (status_writer_matched(slot.status_writer)) {
+    if (!slot.held_restart) {
+      ++held_restarts;
+      ++restarts_held;
+    }
+    slot.held_restart = status;
+    slot.held_restart_writer = writer;
+    slot.held_restart_at_s = written_at_s;
+    notify();
+    return;
+  }
+  slot.last_heard = Clock::now();
+  restart_flight(slot, status, writer, written_at_s, pending);
+}
+
+void FleetAgent::Impl::restart_flight(Slot& slot, const msg::RegistrationStatus& status,
+                                      const dds::WriterGuid& writer, double written_at_s,
+                                      Pending& pending) {
+  if (slot.held_restart) {
+    slot.held_restart.reset();
+    --held_restarts;
+  }
+  // The agent cannot wait for the old instances' disposal to tell: content-filtered readers
+  // never receive disposes in Fast DDS 2.9.
   if (slot.command_deferred) {
     slot.command_deferred = false;
     --deferred;
   }
-  if (agent.restart(status)) {
+  if (slot.agent.restart(status)) {
     slot.status_writer = writer;
     slot.last_status_at_s = written_at_s;
     send_first_command(slot, pending);
+  }
+}
+
+void FleetAgent::Impl::on_status_writer_matched(const fdds::SubscriptionMatchedStatus& status) {
+  const dds::WriterGuid writer = rtps::iHandle2GUID(status.last_publication_handle);
+  {
+    const std::lock_guard lock(matched_mutex);
+    if (status.current_count_change > 0) {
+      matched_status_writers.insert(writer);
+    } else if (status.current_count_change < 0) {
+      matched_status_writers.erase(writer);
+    }
+  }
+  notify();  // run() acts on the acceptances held for a writer that is gone
+}
+
+bool FleetAgent::Impl::status_writer_matched(const dds::WriterGuid& writer) {
+  const std::lock_guard lock(matched_mutex);
+  return matched_status_writers.count(writer) > 0;
+}
+
+void FleetAgent::Impl::flush_held_restarts() {
+  if (held_restarts == 0) return;
+  for (const auto& slot : slots) {
+    with_slot(*slot, [&](Pending& pending) {
+      if (!slot->held_restart) return;
+      if (is_terminal(slot->agent.state())) {
+        slot->held_restart.reset();
+        --held_restarts;
+        return;
+      }
+      if (status_writer_matched(slot->status_writer)) return;
+      agent_logger()->info(
+          "uav={}: the service that accepted the flight ({}) is gone; taking "
+          "the acceptance of {}",
+          slot->agent.uav_id(), dds::to_string(slot->status_writer),
+          dds::to_string(slot->held_restart_writer));
+      slot->last_heard = Clock::now();
+      const msg::RegistrationStatus status = *slot->held_restart;
+      restart_flight(*slot, status, slot->held_restart_writer, slot->held_restart_at_s, pending);
+    });
   }
 }
 

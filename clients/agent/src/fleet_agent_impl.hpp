@@ -9,6 +9,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <map>
 #include <mutex>
@@ -43,6 +44,11 @@ struct Slot {
   double last_status_at_s = 0.0;  // source time of the status acted on last
   Clock::time_point last_heard{};
   bool accepted_once = false;  // the service took the registration at least once
+  // An acceptance from another service than status_writer's, held until that one's status
+  // writer is gone (a restarted service; or an impostor, while the real one still runs).
+  std::optional<msg::RegistrationStatus> held_restart;
+  dds::WriterGuid held_restart_writer;
+  double held_restart_at_s = 0.0;
   bool command_deferred = false;
   // The last command written (FleetConfig::on_loop): its segment and when.
   std::uint32_t command_segment = 0;
@@ -87,11 +93,17 @@ struct FleetAgent::Impl {
   void take_kpis(fdds::DataReader& reader);
   void take_statuses(fdds::DataReader& reader);
   void on_command_reader_matched(const fdds::PublicationMatchedStatus& status);
-  void handle_status(Slot& slot, const msg::RegistrationStatus& status, const fdds::SampleInfo& info,
-                     Pending& pending);
+  void handle_status(Slot& slot, const msg::RegistrationStatus& status,
+                     const fdds::SampleInfo& info, Pending& pending);
   bool service_reader_matched(const dds::WriterGuid& service_writer);
   void send_first_command(Slot& slot, Pending& pending);
   void flush_deferred();
+  // Acts on the held acceptances whose first service's status writer is no longer matched.
+  void flush_held_restarts();
+  void on_status_writer_matched(const fdds::SubscriptionMatchedStatus& status);
+  bool status_writer_matched(const dds::WriterGuid& writer);
+  void restart_flight(Slot& slot, const msg::RegistrationStatus& status,
+                      const dds::WriterGuid& writer, double written_at_s, Pending& pending);
   void check_timeouts();
 
   struct KpiListener : fdds::DataReaderListener {
@@ -102,6 +114,10 @@ struct FleetAgent::Impl {
   struct StatusListener : fdds::DataReaderListener {
     explicit StatusListener(Impl& i) : impl(i) {}
     void on_data_available(fdds::DataReader* reader) override { impl.take_statuses(*reader); }
+    void on_subscription_matched(fdds::DataReader*,
+                                 const fdds::SubscriptionMatchedStatus& status) override {
+      impl.on_status_writer_matched(status);
+    }
     Impl& impl;
   };
   struct CommandListener : fdds::DataWriterListener {
@@ -119,7 +135,9 @@ struct FleetAgent::Impl {
   std::unordered_map<std::uint32_t, Slot*> by_id;
 
   std::atomic<std::uint64_t> kpi_samples{0}, kpi_foreign{0}, kpi_ignored{0}, status_samples{0},
-      status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0};
+      status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0}, status_not_ours{0},
+      status_impostor{0}, kpi_impostor{0}, restarts_held{0};
+  std::atomic<std::size_t> held_restarts{0};
   std::atomic<std::size_t> terminal{0};
   std::atomic<std::size_t> deferred{0};
   std::atomic<bool> stop_requested{false};
@@ -133,6 +151,7 @@ struct FleetAgent::Impl {
 
   std::mutex matched_mutex;
   std::multiset<rtps::GuidPrefix_t> matched_prefixes;  // participants reading our commands
+  std::set<dds::WriterGuid> matched_status_writers;    // services answering registrations
 
   // Every SpeedCommand goes out through it; alive whenever a listener can run.
   CommandOutbox outbox{[this](const msg::SpeedCommand& c) { write_command(c); }};
@@ -146,6 +165,8 @@ struct FleetAgent::Impl {
   fdds::DataReader* status_reader = nullptr;
   fdds::DataWriter* command_writer = nullptr;
   fdds::DataWriter* registration_writer = nullptr;
+  // The registration writer's GUID: the key of every status that answers this process.
+  dds::WriterGuid registration_writer_guid;
 };
 
 template <class Step>

@@ -21,6 +21,10 @@ const char* admission_name(Admission admission) {
       return "conflicting";
     case Admission::capacity:
       return "capacity";
+    case Admission::participant_quota:
+      return "participant_quota";
+    case Admission::fleet_cost:
+      return "fleet_cost";
     case Admission::new_mission:
       return "new_mission";
   }
@@ -39,6 +43,14 @@ Admission decide_admission(const AdmissionFacts& facts) {
   if (!facts.fields_ok) return Admission::invalid_field;
   if (live) return Admission::conflicting;
   if (facts.live_count >= static_cast<std::uint64_t>(facts.max_uavs)) return Admission::capacity;
+  if (facts.max_uavs_per_participant > 0 &&
+      facts.participant_live_count >= static_cast<std::uint64_t>(facts.max_uavs_per_participant)) {
+    return Admission::participant_quota;
+  }
+  if (facts.max_live_path_vertices > 0 &&
+      facts.live_path_vertices + facts.path_vertices > facts.max_live_path_vertices) {
+    return Admission::fleet_cost;
+  }
   return Admission::new_mission;
 }
 
@@ -53,6 +65,8 @@ std::uint16_t admission_reason_code(Admission admission) {
     case Admission::conflicting:
       return msg::REASON_CONFLICTING_REREGISTRATION;
     case Admission::capacity:
+    case Admission::participant_quota:
+    case Admission::fleet_cost:
       return msg::REASON_CAPACITY;
     case Admission::answer_again:
     case Admission::new_mission:
@@ -76,6 +90,14 @@ std::string admission_reason(Admission admission, std::uint32_t uav_id,
     case Admission::capacity:
       return "the service flies its maximum of " + std::to_string(facts.max_uavs) +
              " UAVs (service.max_uavs)";
+    case Admission::participant_quota:
+      return "the registering participant (" + prefix_text(facts.registrant) + ") flies " +
+             std::to_string(facts.participant_live_count) + " UAVs, its quota of " +
+             std::to_string(facts.max_uavs_per_participant) + " (service.max_uavs_per_participant)";
+    case Admission::fleet_cost:
+      return uav + " needs " + std::to_string(facts.path_vertices) + " path vertices; the live " +
+             "missions hold " + std::to_string(facts.live_path_vertices) + " of at most " +
+             std::to_string(facts.max_live_path_vertices) + " (service.max_live_path_vertices)";
     case Admission::invalid_field:
     case Admission::answer_again:
     case Admission::new_mission:

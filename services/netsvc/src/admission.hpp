@@ -7,6 +7,8 @@
 //   invalid_field  a field of the registration is bad (check_registration)
 //   conflicting    another mission for a live UAV of the same participant
 //   capacity       max_uavs UAVs are live already
+//   participant_quota  the registering participant holds max_uavs_per_participant live UAVs
+//   fleet_cost     the live missions and this one would exceed max_live_path_vertices
 //   new_mission    otherwise: the mission is built and the UAV admitted
 #pragma once
 
@@ -27,6 +29,8 @@ enum class Admission : std::uint8_t {
   invalid_field,
   conflicting,
   capacity,
+  participant_quota,
+  fleet_cost,
   new_mission
 };
 const char* admission_name(Admission admission);
@@ -39,8 +43,14 @@ struct AdmissionFacts {
   bool same_mission = false;         // and asks for the mission it flies (same_mission)
   std::uint64_t live_count = 0;      // registered + flying UAVs
   int max_uavs = 0;
+  std::uint64_t participant_live_count = 0;  // of them, registered by the same participant
+  int max_uavs_per_participant = 0;          // 0: max_uavs
+  std::uint64_t live_path_vertices = 0;      // registration_path_vertices of the live UAVs
+  std::uint64_t path_vertices = 0;           // of this registration
+  std::uint64_t max_live_path_vertices = 0;  // 0: no bound
   // Only for the reason texts: the record's owner and the segment it waits for.
   dds::WriterGuid owner;
+  dds::WriterGuid registrant;  // the registering writer
   std::size_t next_segment = 0;
 };
 

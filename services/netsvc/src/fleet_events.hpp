@@ -7,13 +7,18 @@
 #include <string>
 #include <variant>
 
+#include "skylink/dds/writer_identity.hpp"
 #include "skylink/mission/segment_result.hpp"
 
 namespace skylink::netsvc {
 
+// Statuses go to the instance of (uav_id, registration_writer): the DataWriter whose
+// registration they answer (status.idl).
+
 // A registration accepted (or answered again): the echo of the mission that will be flown.
 struct StatusAccepted {
   std::uint32_t uav_id = 0;
+  dds::WriterGuid registration_writer;
   std::uint32_t segments = 0;
   double v_min_mps = 0.0;
   double v_max_mps = 0.0;
@@ -23,6 +28,7 @@ struct StatusAccepted {
 // A registration rejected, or the end of a flight (REASON_EXPIRED, REASON_INTERNAL_ERROR).
 struct StatusRejected {
   std::uint32_t uav_id = 0;
+  dds::WriterGuid registration_writer;
   std::uint16_t reason_code = 0;  // msg::REASON_*
   std::string reason;             // whole; the DDS edge cuts it to the IDL bound
 };
@@ -36,9 +42,10 @@ struct SegmentKpi {
   double next_v_hi_mps = 0.0;
 };
 
-// The UAV's status instance, or its KPI instance, is disposed (unregistered).
+// A status instance, or the UAV's KPI instance, is disposed (unregistered).
 struct StatusDisposed {
   std::uint32_t uav_id = 0;
+  dds::WriterGuid registration_writer;
 };
 struct KpiDisposed {
   std::uint32_t uav_id = 0;

@@ -83,6 +83,12 @@ Admission FleetStore::answer(const RegistrationRequest& request) {
   facts.fields_ok = request.fields_ok;
   facts.live_count = live_count();
   facts.max_uavs = limits_.max_uavs;
+  facts.registrant = request.writer;
+  facts.participant_live_count = live_of_participant(request.writer);
+  facts.max_uavs_per_participant = limits_.max_uavs_per_participant;
+  facts.live_path_vertices = live_path_vertices_.load();
+  facts.path_vertices = request.path_vertices;
+  facts.max_live_path_vertices = limits_.max_live_path_vertices;
   if (record != nullptr) {
     facts.existing = record->state;
     facts.same_owner = dds::same_participant(request.writer, record->owner);
@@ -97,13 +103,16 @@ Admission FleetStore::answer(const RegistrationRequest& request) {
   const Admission admission = decide_admission(facts);
   if (admission == Admission::new_mission) return admission;
   const Clock::time_point now = now_();
+  const StatusInstance instance{id, request.writer};
   if (admission == Admission::answer_again) {
     Counters::bump(counters_.registrations_answered_again);
     note_activity(stripe, id, *record, now);
-    stripe.outbox.emplace_back(accepted_event(id, *record));
+    // Another writer of the owner's participant has an instance of its own.
+    if (!dds::same_writer(request.writer, record->owner)) keep_loose(stripe, instance, now);
+    stripe.outbox.emplace_back(accepted_event(instance, *record));
     logger(kRegistryLog)->debug("uav={}: identical registration, answered again", id);
   } else {
-    reject_locked(stripe, id, admission_reason_code(admission),
+    reject_locked(stripe, instance, admission_reason_code(admission),
                   admission == Admission::invalid_field ? request.field_errors
                                                         : admission_reason(admission, id, facts),
                   now);
@@ -112,30 +121,59 @@ Admission FleetStore::answer(const RegistrationRequest& request) {
   return admission;
 }
 
-void FleetStore::reject(std::uint32_t uav_id, std::uint16_t reason_code,
+void FleetStore::reject(const RegistrationRequest& request, std::uint16_t reason_code,
                         const std::string& reason) {
-  Stripe& stripe = stripe_of(uav_id);
+  Stripe& stripe = stripe_of(request.uav_id);
   std::unique_lock lock(stripe.mutex);
-  reject_locked(stripe, uav_id, reason_code, reason, now_());
+  reject_locked(stripe, {request.uav_id, request.writer}, reason_code, reason, now_());
   publish_outbox(stripe, std::move(lock));
 }
 
-void FleetStore::reject_locked(Stripe& stripe, std::uint32_t uav_id, std::uint16_t reason_code,
-                               std::string reason, Clock::time_point now) {
+void FleetStore::reject_locked(Stripe& stripe, const StatusInstance& instance,
+                               std::uint16_t reason_code, std::string reason,
+                               Clock::time_point now) {
+  const auto& [uav_id, writer] = instance;
   log_.rejection(uav_id, reason_code, reason, now);
   if (reason_code < kReasonCodes) Counters::bump(counters_.rejections[reason_code]);
-  // A status instance with no record behind it is disposed after the linger time (a later
-  // rejection of the same uav_id moves that on).
-  if (find(stripe, uav_id) == nullptr) {
-    const std::uint64_t generation = stripe.next_generation++;
-    stripe.rejections[uav_id] = generation;
-    stripe.due.push({now + limits_.linger, uav_id, generation, Due::rejection});
+  const Record* record = find(stripe, uav_id);
+  if (record == nullptr || !dds::same_writer(record->owner, writer)) {
+    keep_loose(stripe, instance, now);
   }
-  stripe.outbox.emplace_back(StatusRejected{uav_id, reason_code, std::move(reason)});
+  stripe.outbox.emplace_back(StatusRejected{uav_id, writer, reason_code, std::move(reason)});
 }
 
-void FleetStore::admit(std::uint32_t uav_id, const dds::WriterGuid& writer,
-                       PreparedMission prepared) {
+void FleetStore::keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now) {
+  const std::uint64_t generation = stripe.next_generation++;
+  auto [it, inserted] = stripe.loose.try_emplace(instance, generation);
+  if (!inserted) {
+    stripe.loose_by_generation.erase(it->second);
+    it->second = generation;
+  }
+  stripe.loose_by_generation.emplace(generation, instance);
+  stripe.due.push({now + limits_.linger, instance.first, generation, Due::rejection});
+}
+
+void FleetStore::count_live(const Record& record, int delta) {
+  if (delta > 0) {
+    live_path_vertices_ += record.path_vertices;
+  } else {
+    live_path_vertices_ -= record.path_vertices;
+  }
+  const std::lock_guard lock(participants_mutex_);
+  std::uint64_t& count = live_by_participant_[record.owner.guidPrefix];
+  count = delta > 0 ? count + 1 : count - 1;
+  if (count == 0) live_by_participant_.erase(record.owner.guidPrefix);
+}
+
+std::uint64_t FleetStore::live_of_participant(const dds::WriterGuid& writer) const {
+  const std::lock_guard lock(participants_mutex_);
+  const auto it = live_by_participant_.find(writer.guidPrefix);
+  return it == live_by_participant_.end() ? 0 : it->second;
+}
+
+void FleetStore::admit(const RegistrationRequest& request, PreparedMission prepared) {
+  const std::uint32_t uav_id = request.uav_id;
+  const dds::WriterGuid& writer = request.writer;
   Stripe& stripe = stripe_of(uav_id);
   std::unique_lock lock(stripe.mutex);
   const Clock::time_point now = now_();
@@ -149,22 +187,32 @@ void FleetStore::admit(std::uint32_t uav_id, const dds::WriterGuid& writer,
                              state_name(record.state) + ", not finished");
     }
     kpi_instance = record.kpi_instance;  // the same key: the writer keeps the instance
+    // The finished record's status instance goes now (its linger entry finds it replaced).
+    if (!dds::same_writer(record.owner, writer)) {
+      stripe.outbox.emplace_back(StatusDisposed{uav_id, record.owner});
+    }
     --state_counts_[static_cast<std::size_t>(record.state)];
   }
   record = Record{};
   ++state_counts_[static_cast<std::size_t>(UavState::registered)];
   record.state = UavState::registered;
   record.owner = writer;
+  record.path_vertices = request.path_vertices;
   record.identity = prepared.identity;
   record.world = std::move(prepared.world);
   record.mission = std::move(prepared.mission);
   record.generation = stripe.next_generation++;
   record.feasible_arms = record.mission->feasible_arms();
   record.kpi_instance = kpi_instance;
+  count_live(record, +1);
   note_activity(stripe, uav_id, record, now);
-  stripe.rejections.erase(uav_id);
+  // The record's own status instance is no longer loose.
+  if (const auto own = stripe.loose.find({uav_id, writer}); own != stripe.loose.end()) {
+    stripe.loose_by_generation.erase(own->second);
+    stripe.loose.erase(own);
+  }
   Counters::bump(counters_.registrations_accepted);
-  stripe.outbox.emplace_back(accepted_event(uav_id, record));
+  stripe.outbox.emplace_back(accepted_event({uav_id, writer}, record));
   const MissionPlan& plan = record.mission->plan();
   logger(kRegistryLog)
       ->debug("uav={}: registered segments={} speeds={} altitude_m={} path_m={} owner={}", uav_id,
@@ -173,10 +221,11 @@ void FleetStore::admit(std::uint32_t uav_id, const dds::WriterGuid& writer,
   publish_outbox(stripe, std::move(lock));
 }
 
-StatusAccepted FleetStore::accepted_event(std::uint32_t uav_id, const Record& record) {
+StatusAccepted FleetStore::accepted_event(const StatusInstance& instance, const Record& record) {
   const MissionPlan& plan = record.mission->plan();
-  return {uav_id, static_cast<std::uint32_t>(plan.segments), plan.speeds_mps.front(),
-          plan.speeds_mps.back(), record.identity.v_step_mps};
+  return {
+      instance.first,          instance.second,        static_cast<std::uint32_t>(plan.segments),
+      plan.speeds_mps.front(), plan.speeds_mps.back(), record.identity.v_step_mps};
 }
 
 FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& command) {
@@ -280,7 +329,7 @@ void FleetStore::fail_segment(const SegmentTicket& ticket, const std::string& er
       ->error("uav={} seg={}: failed: {}", ticket.uav_id, ticket.segment_index, error);
   Counters::bump(counters_.rejections[msg::REASON_INTERNAL_ERROR]);
   stripe.outbox.emplace_back(
-      StatusRejected{ticket.uav_id, msg::REASON_INTERNAL_ERROR,
+      StatusRejected{ticket.uav_id, record->owner, msg::REASON_INTERNAL_ERROR,
                      fmt::format("segment {} failed: {}", ticket.segment_index, error)});
   publish_outbox(stripe, std::move(lock));
 }
@@ -304,6 +353,7 @@ void FleetStore::set_state(Record& record, UavState state) {
 
 void FleetStore::finish(Stripe& stripe, std::uint32_t uav_id, Record& record, UavState state,
                         Clock::time_point now) {
+  count_live(record, -1);
   set_state(record, state);
   stripe.due.push({now + limits_.linger, uav_id, record.generation, Due::linger});
   if (state == UavState::done) ++missions_done_;
@@ -318,7 +368,7 @@ void FleetStore::expire(Stripe& stripe, std::uint32_t uav_id, Record& record,
   finish(stripe, uav_id, record, UavState::expired, now);
   Counters::bump(counters_.rejections[msg::REASON_EXPIRED]);
   stripe.outbox.emplace_back(StatusRejected{
-      uav_id, msg::REASON_EXPIRED,
+      uav_id, record.owner, msg::REASON_EXPIRED,
       fmt::format("no valid command for segment {} within {} s (service.command_deadline_s)",
                   record.next_segment, seconds_of(limits_.command_deadline))});
   // No KPI is due any more; the status instance stays for the linger time so that a live but
@@ -334,10 +384,12 @@ bool FleetStore::handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry
                             Clock::time_point now) {
   const std::uint32_t id = entry.uav_id;
   if (entry.kind == Due::rejection) {
-    const auto it = stripe.rejections.find(id);
-    if (it == stripe.rejections.end() || it->second != entry.generation) return false;
-    stripe.rejections.erase(it);
-    if (find(stripe, id) == nullptr) stripe.outbox.emplace_back(StatusDisposed{id});
+    const auto it = stripe.loose_by_generation.find(entry.generation);
+    if (it == stripe.loose_by_generation.end()) return false;  // answered again, or admitted
+    const StatusInstance instance = it->second;
+    stripe.loose_by_generation.erase(it);
+    stripe.loose.erase(instance);
+    stripe.outbox.emplace_back(StatusDisposed{instance.first, instance.second});
     return false;
   }
   Record* record = find(stripe, id);
@@ -357,7 +409,7 @@ bool FleetStore::handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry
   }
   if (is_live(record->state)) return false;  // cannot happen: a record lingers once finished
   if (record->kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id});
-  stripe.outbox.emplace_back(StatusDisposed{id});
+  stripe.outbox.emplace_back(StatusDisposed{id, record->owner});
   --state_counts_[static_cast<std::size_t>(record->state)];
   logger(kRegistryLog)->debug("uav={}: {} instances disposed", id, state_name(record->state));
   stripe.records.erase(id);
@@ -389,15 +441,17 @@ void FleetStore::dispose_all() {
     std::unique_lock lock(stripe.mutex);
     for (const auto& [id, record] : stripe.records) {
       if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id});
-      stripe.outbox.emplace_back(StatusDisposed{id});
+      stripe.outbox.emplace_back(StatusDisposed{id, record.owner});
+      if (is_live(record.state)) count_live(record, -1);
       --state_counts_[static_cast<std::size_t>(record.state)];
       if (record.busy) --busy_count_;
     }
-    for (const auto& [id, generation] : stripe.rejections) {
-      if (find(stripe, id) == nullptr) stripe.outbox.emplace_back(StatusDisposed{id});
+    for (const auto& [instance, generation] : stripe.loose) {
+      stripe.outbox.emplace_back(StatusDisposed{instance.first, instance.second});
     }
     stripe.records.clear();
-    stripe.rejections.clear();
+    stripe.loose.clear();
+    stripe.loose_by_generation.clear();
     stripe.due.clear();
     publish_outbox(stripe, std::move(lock));
   }

@@ -29,6 +29,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -56,14 +57,21 @@ struct StoreLimits {
   int max_uavs = 10'000;                                 // live (registered + flying) UAVs
   Duration command_deadline = std::chrono::seconds(10);  // silence that expires a live UAV
   Duration linger = std::chrono::seconds(5);             // finished UAVs keep their instances
+  // Live UAVs one participant may hold (its share of max_uavs): one participant cannot take
+  // the whole capacity. 0: max_uavs.
+  int max_uavs_per_participant = 0;
+  // The trajectory vertices of all live missions together (registration_path_vertices):
+  // bounds the memory of the live trajectories. 0: no bound.
+  std::uint64_t max_live_path_vertices = 0;
 };
 
 // A registration in the store's terms, after the field check.
 struct RegistrationRequest {
   std::uint32_t uav_id = 0;
-  dds::WriterGuid writer;    // the registering DataWriter
-  bool fields_ok = true;     // check_registration found no bad field
-  std::string field_errors;  // else: the REASON_INVALID_FIELD text
+  dds::WriterGuid writer;           // the registering DataWriter
+  bool fields_ok = true;            // check_registration found no bad field
+  std::string field_errors;         // else: the REASON_INVALID_FIELD text
+  std::uint64_t path_vertices = 0;  // registration_path_vertices of the registration
   // Whether the registration asks for this mission (same_mission with the sample).
   std::function<bool(const MissionIdentity&, const Trajectory&)> same_mission;
 };
@@ -125,10 +133,11 @@ class FleetStore {
   // mission and calls admit() (or reject() if it cannot be built).
   Admission answer(const RegistrationRequest& request);
   // A rejection the caller decided (REASON_INTERNAL_ERROR: the mission could not be built).
-  void reject(std::uint32_t uav_id, std::uint16_t reason_code, const std::string& reason);
+  void reject(const RegistrationRequest& request, std::uint16_t reason_code,
+              const std::string& reason);
   // Admits the UAV after answer() returned new_mission for it: a fresh record in REGISTERED,
   // replacing a finished one; the accepted status is published.
-  void admit(std::uint32_t uav_id, const dds::WriterGuid& writer, PreparedMission prepared);
+  void admit(const RegistrationRequest& request, PreparedMission prepared);
 
   // A command: a ticket for the segment, or why it is dropped (counted and rate-limit logged).
   CommandOutcome accept_command(const CommandRequest& command);
@@ -158,6 +167,7 @@ class FleetStore {
   struct Record {
     UavState state = UavState::registered;
     dds::WriterGuid owner;  // the registering writer; commands must come from its participant
+    std::uint64_t path_vertices = 0;  // what the registration counts in max_live_path_vertices
     MissionIdentity identity;
     std::shared_ptr<const MissionWorld> world;
     std::shared_ptr<Mission> mission;
@@ -173,14 +183,20 @@ class FleetStore {
   enum class Due : std::uint8_t {
     silence,   // a live UAV's command deadline
     linger,    // a finished UAV's instances
-    rejection  // a status instance with no record behind it
+    rejection  // a loose status instance (below)
   };
+
+  // A status instance: the uav_id and the registration writer it answers (status.idl).
+  using StatusInstance = std::pair<std::uint32_t, dds::WriterGuid>;
 
   struct Stripe {
     mutable std::mutex mutex;
     std::unordered_map<std::uint32_t, Record> records;  // node-based: references stay valid
-    // Status instances with no record: the generation of their linger entry.
-    std::unordered_map<std::uint32_t, std::uint64_t> rejections;
+    // Loose status instances, those that are not a record's own (the answers to rejected
+    // registrations, and to another writer of a record's participant): the generation of
+    // their linger entry, and back.
+    std::map<StatusInstance, std::uint64_t> loose;
+    std::unordered_map<std::uint64_t, StatusInstance> loose_by_generation;
     ExpiryQueue<Due> due;
     std::uint64_t next_generation = 1;
     std::vector<FleetEvent> outbox;   // decided, not yet published, in decision order
@@ -196,9 +212,15 @@ class FleetStore {
   // Publishes the stripe's outbox unless another thread does already; releases the lock.
   void publish_outbox(Stripe& stripe, std::unique_lock<std::mutex> lock);
 
-  void reject_locked(Stripe& stripe, std::uint32_t uav_id, std::uint16_t reason_code,
+  void reject_locked(Stripe& stripe, const StatusInstance& instance, std::uint16_t reason_code,
                      std::string reason, Clock::time_point now);
-  static StatusAccepted accepted_event(std::uint32_t uav_id, const Record& record);
+  // An answer written to a status instance that is not the uav_id's record's own: it is
+  // disposed after the linger time (a later answer to it moves that on).
+  void keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now);
+  static StatusAccepted accepted_event(const StatusInstance& instance, const Record& record);
+  // The live records' share of the limits: +1 / -1 when a record becomes / stops being live.
+  void count_live(const Record& record, int delta);
+  std::uint64_t live_of_participant(const dds::WriterGuid& writer) const;
   void note_activity(Stripe& stripe, std::uint32_t uav_id, Record& record, Clock::time_point now);
   void set_state(Record& record, UavState state);
   void finish(Stripe& stripe, std::uint32_t uav_id, Record& record, UavState state,
@@ -221,6 +243,9 @@ class FleetStore {
   std::atomic<std::uint64_t> missions_done_{0};
   std::atomic<std::uint64_t> missions_expired_{0};
   std::atomic<std::uint64_t> missions_failed_{0};
+  std::atomic<std::uint64_t> live_path_vertices_{0};
+  mutable std::mutex participants_mutex_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::uint64_t> live_by_participant_;
   std::array<Stripe, kStripes> stripes_;
 };
 

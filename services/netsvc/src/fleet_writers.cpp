@@ -36,9 +36,8 @@ bool write(fdds::DataWriter& writer, T sample, const char* what) {
 }
 
 template <class T>
-bool unregister(fdds::DataWriter& writer, std::uint32_t uav_id, const char* what) {
-  T key;
-  key.uav_id(uav_id);
+bool unregister(fdds::DataWriter& writer, T key, const char* what) {
+  const std::uint32_t uav_id = key.uav_id();
   const ReturnCode code = writer.unregister_instance(&key, fdds::HANDLE_NIL);
   // PRECONDITION_NOT_MET: the writer holds no such instance (never written, or gone already).
   if (code != ReturnCode::RETCODE_OK && code != ReturnCode::RETCODE_PRECONDITION_NOT_MET) {
@@ -136,11 +135,14 @@ bool FleetWriters::publish(const FleetEvent& event) {
       Overloaded{
           [this](const StatusAccepted& e) {
             const dds::MissionEcho echo{e.segments, e.v_min_mps, e.v_max_mps, e.v_step_mps};
-            return write(*status_, dds::accepted_status(e.uav_id, echo), "registration_status");
+            return write(*status_, dds::accepted_status({e.uav_id, e.registration_writer}, echo),
+                         "registration_status");
           },
           [this](const StatusRejected& e) {
-            return write(*status_, dds::rejected_status(e.uav_id, e.reason_code, e.reason),
-                         "registration_status");
+            return write(
+                *status_,
+                dds::rejected_status({e.uav_id, e.registration_writer}, e.reason_code, e.reason),
+                "registration_status");
           },
           [this](const SegmentKpi& e) {
             const dds::NextSpeedRange next{e.next_v_lo_mps, e.next_v_hi_mps};
@@ -148,10 +150,13 @@ bool FleetWriters::publish(const FleetEvent& event) {
                          "link_kpi");
           },
           [this](const StatusDisposed& e) {
-            return unregister<msg::RegistrationStatus>(*status_, e.uav_id, "registration_status");
+            return unregister(*status_, dds::status_key_sample({e.uav_id, e.registration_writer}),
+                              "registration_status");
           },
           [this](const KpiDisposed& e) {
-            return unregister<msg::LinkKpi>(*kpi_, e.uav_id, "link_kpi");
+            msg::LinkKpi key;
+            key.uav_id(e.uav_id);
+            return unregister(*kpi_, std::move(key), "link_kpi");
           }},
       event);
 }

@@ -19,6 +19,7 @@
 #include "skylink/dds/topics.hpp"
 #include "skylink/dds/uav_id_filter.hpp"
 #include "skylink/netsvc/loggers.hpp"
+#include "skylink/netsvc/registration_check.hpp"
 #include "timer_thread.hpp"
 #include "worker_pool.hpp"
 
@@ -203,6 +204,7 @@ struct NetworkService::Impl {
   KpiHold hold{outlet};
 
   std::unique_ptr<WorldCache> worlds;
+  std::shared_ptr<const MissionWorld> served_world;  // the scenario's, with the served maps
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<FleetWriters> writers;
   std::unique_ptr<RegistrationDesk> desk;
@@ -248,12 +250,15 @@ void NetworkService::configure() {
 
   try {
     s.worlds = std::make_unique<WorldCache>(s.config.scenario);
-    // The radio map of the scenario's own altitude and link is built (or loaded from the disk
-    // cache) now, not by the first segment: most fleets fly it, and the first UAVs' loops do
-    // not wait for it. Other altitudes come on first use.
-    if (s.config.scenario.radio_map.enabled) {
-      const Scenario& sc = s.config.scenario;
-      s.worlds->get(sc.link.prb_uav, sc.link.target_rate_bps)->radio_map(sc.uav.altitude_m);
+    // The radio maps of the served altitudes (service.altitudes_m, by default the scenario's)
+    // with the scenario's link are built (or loaded from the disk cache) now, not by a
+    // segment: a registration at any other altitude is refused, so no map is built on a
+    // worker and the maps held stay these. The world is held, so the cache never drops them.
+    const RegistrationLimits registration = registration_limits(s.config);
+    const Scenario& sc = s.config.scenario;
+    s.served_world = s.worlds->get(sc.link.prb_uav, sc.link.target_rate_bps);
+    for (const double altitude_m : registration.altitudes_m) {
+      s.served_world->radio_map(altitude_m);
     }
     dds::ParticipantConfig participant_config;
     participant_config.domain_id = service.domain_id;
@@ -266,6 +271,8 @@ void NetworkService::configure() {
     s.writers = std::make_unique<FleetWriters>(*s.participant);
     StoreLimits limits;
     limits.max_uavs = service.max_uavs;
+    limits.max_uavs_per_participant = service.max_uavs_per_participant;
+    limits.max_live_path_vertices = service.max_live_path_vertices;
     limits.command_deadline = seconds(service.command_deadline_s);
     limits.linger = seconds(service.done_linger_s);
     s.store.set_limits(limits);
@@ -276,7 +283,7 @@ void NetworkService::configure() {
     s.writers->on_new_kpi_participant([&s](const dds::WriterGuid& reader) {
       s.timer.schedule(Clock::now(), [&s, reader] { s.flight->release(reader); });
     });
-    s.desk = std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters);
+    s.desk = std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters, registration);
     s.flight = std::make_unique<SegmentFlight>(service, s.store, s.hold, s.kpi_clock, s.latency,
                                                s.changes);
   } catch (...) {
@@ -285,6 +292,7 @@ void NetworkService::configure() {
     s.outlet.writers = nullptr;
     s.writers.reset();
     s.participant.reset();
+    s.served_world.reset();
     s.worlds.reset();
     throw;
   }
@@ -378,6 +386,7 @@ void NetworkService::shutdown() {
   s.outlet.writers = nullptr;
   s.writers.reset();
   s.participant.reset();
+  s.served_world.reset();
   s.worlds.reset();
   s.lifecycle = Lifecycle::finalized;
   logger(kNetsvcLog)->info("finalized: DDS entities deleted");

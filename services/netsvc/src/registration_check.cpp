@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "skylink/config/validate_scenario.hpp"
@@ -34,19 +35,68 @@ bool require_positive(FieldErrors& errors, const char* field, double value) {
       errors, field, value, [](double v) { return v > 0.0; }, "(0, inf), finite");
 }
 
-double polyline_length_m(const std::vector<Point2>& points) {
+// Works for core's Point2 and for the IDL's Waypoint (accessors).
+double x_of(const Point2& p) {
+  return p.x_m;
+}
+double y_of(const Point2& p) {
+  return p.y_m;
+}
+double x_of(const msg::Waypoint& w) {
+  return w.x_m();
+}
+double y_of(const msg::Waypoint& w) {
+  return w.y_m();
+}
+
+template <class Points>
+double polyline_length_m(const Points& points) {
   double length_m = 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) {
-    length_m += std::hypot(points[i].x_m - points[i - 1].x_m, points[i].y_m - points[i - 1].y_m);
+    length_m +=
+        std::hypot(x_of(points[i]) - x_of(points[i - 1]), y_of(points[i]) - y_of(points[i - 1]));
   }
   return length_m;
 }
 
-void check_uav(const msg::Registration& s, FieldErrors& errors) {
-  require(
+// ceil(count) as an integer; NaN, negative counts and counts past the range saturate.
+std::uint64_t saturated_count(double count) {
+  constexpr double kTop = 18'446'744'073'709'549'568.0;  // the largest double below 2^64
+  if (!(count >= 0.0 && count <= kTop)) return std::numeric_limits<std::uint64_t>::max();
+  return static_cast<std::uint64_t>(std::ceil(count));
+}
+
+// The RD path's vertex bound (registration_path_vertices): 4 + L (3 / leg + 1 / W + 1 / H).
+double per_metre_vertices(double leg_m, const std::array<double, 2>& area_m) {
+  return 3.0 / leg_m + 1.0 / area_m[0] + 1.0 / area_m[1];
+}
+constexpr double kFixedVertices = 4.0;
+
+// Segment length / spacing; its ceiling is the most samples one segment holds (the multiples
+// of the spacing in a half-open interval of the segment's length).
+double segment_samples(double path_length_m, std::uint32_t segments, double spacing_m) {
+  return path_length_m / static_cast<double>(segments) / spacing_m;
+}
+
+std::string listed(const std::vector<double>& values) {
+  std::string out;
+  for (const double v : values) out += (out.empty() ? "" : ", ") + fmt::format("{}", v);
+  return "[" + out + "]";
+}
+
+void check_uav(const msg::Registration& s, const RegistrationLimits& limits, FieldErrors& errors) {
+  const bool altitude_ok = require(
       errors, "altitude_m", s.altitude_m(),
       [](double h) { return h > kMinAltitude_m && h <= kMaxAltitude_m; },
       fmt::format("({}, {}] (TR 36.777 UMa-AV)", kMinAltitude_m, kMaxAltitude_m));
+  // A new altitude would need a radio map of its own: built on a worker, held for good.
+  const std::vector<double>& served = limits.altitudes_m;
+  if (altitude_ok && !served.empty() &&
+      std::find(served.begin(), served.end(), s.altitude_m()) == served.end()) {
+    errors.push_back({name("altitude_m"), text(s.altitude_m()),
+                      fmt::format("one of {} (service.altitudes_m, the altitudes with a radio map)",
+                                  listed(served))});
+  }
   const bool v_min_ok = require_positive(errors, "v_min_mps", s.v_min_mps());
   const bool v_max_ok = v_min_ok ? require(
                                        errors, "v_max_mps", s.v_max_mps(),
@@ -66,21 +116,36 @@ void check_uav(const msg::Registration& s, FieldErrors& errors) {
 }
 
 // Returns the length of the path that will be flown, or NaN when it is not known.
-double check_path(const msg::Registration& s, const dds::UavRegistration& r, FieldErrors& errors) {
+double check_path(const msg::Registration& s, const dds::UavRegistration& r,
+                  const std::array<double, 2>& area_m, const RegistrationLimits& limits,
+                  FieldErrors& errors) {
+  const auto max_vertices = static_cast<double>(limits.max_path_vertices);
   if (r.waypoints.empty()) {
     const bool path_ok = require_positive(errors, "path_length_m", s.path_length_m());
     const bool leg_ok = require_positive(errors, "leg_length_m", s.leg_length_m());
-    if (path_ok && leg_ok && s.path_length_m() / s.leg_length_m() > kMaxRdLegs) {
-      errors.push_back({name("leg_length_m"), text(s.leg_length_m()),
-                        fmt::format(">= {} for this path_length_m (at most {} legs)",
-                                    s.path_length_m() / kMaxRdLegs, kMaxRdLegs)});
+    if (!(path_ok && leg_ok)) return std::nan("");
+    // The trajectory is built at registration and held for the whole flight.
+    const double max_path_m = std::max(
+        0.0, (max_vertices - kFixedVertices) / per_metre_vertices(s.leg_length_m(), area_m));
+    if (s.path_length_m() > max_path_m) {
+      errors.push_back({name("path_length_m"), text(s.path_length_m()),
+                        fmt::format("(0, {}] for leg_length_m {} in a {} x {} m area (at most {} "
+                                    "path vertices, service.max_path_vertices)",
+                                    max_path_m, s.leg_length_m(), area_m[0], area_m[1],
+                                    limits.max_path_vertices)});
       return std::nan("");
     }
-    return path_ok ? s.path_length_m() : std::nan("");
+    return s.path_length_m();
   }
   if (r.waypoints.size() < 2) {
     errors.push_back({name("waypoints"), fmt::format("{} point", r.waypoints.size()),
                       fmt::format("2 to {} points, or none for the RD path", msg::MAX_WAYPOINTS)});
+    return std::nan("");
+  }
+  if (r.waypoints.size() > limits.max_path_vertices) {
+    errors.push_back(
+        {name("waypoints"), fmt::format("{} points", r.waypoints.size()),
+         fmt::format("2 to {} points (service.max_path_vertices)", limits.max_path_vertices)});
     return std::nan("");
   }
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
@@ -100,7 +165,8 @@ double check_path(const msg::Registration& s, const dds::UavRegistration& r, Fie
   return length_m;
 }
 
-void check_sampling(const msg::Registration& s, double path_length_m, FieldErrors& errors) {
+void check_sampling(const msg::Registration& s, double path_length_m,
+                    const RegistrationLimits& limits, FieldErrors& errors) {
   const bool segments_ok = s.segments() >= 1 && s.segments() <= kMaxSegments;
   if (!segments_ok) {
     errors.push_back(
@@ -112,11 +178,20 @@ void check_sampling(const msg::Registration& s, double path_length_m, FieldError
   }
   // Every segment must hold at least one link sample.
   const double segment_m = path_length_m / s.segments();
-  if (require(
+  if (!require(
           errors, "sample_spacing_m", s.sample_spacing_m(),
           [&](double d) { return d > 0.0 && d <= segment_m; },
-          fmt::format("(0, {}] (path / segments)", segment_m)) &&
-      path_length_m / s.sample_spacing_m() > kMaxPathSamples) {
+          fmt::format("(0, {}] (path / segments)", segment_m))) {
+    return;
+  }
+  // A segment is computed at once on one worker: its samples bound one command's compute.
+  const double min_spacing_m = segment_m / static_cast<double>(limits.max_segment_samples);
+  if (s.sample_spacing_m() < min_spacing_m) {
+    errors.push_back({name("sample_spacing_m"), text(s.sample_spacing_m()),
+                      fmt::format("[{}, {}] (at most {} link samples per segment, "
+                                  "service.max_segment_samples)",
+                                  min_spacing_m, segment_m, limits.max_segment_samples)});
+  } else if (path_length_m / s.sample_spacing_m() > kMaxPathSamples) {
     errors.push_back({name("sample_spacing_m"), text(s.sample_spacing_m()),
                       fmt::format(">= {} (at most {} samples)", path_length_m / kMaxPathSamples,
                                   kMaxPathSamples)});
@@ -133,7 +208,16 @@ void check_link(const msg::Registration& s, int prb_total, FieldErrors& errors) 
 
 }  // namespace
 
-RegistrationCheck check_registration(const msg::Registration& sample, const Scenario& base) {
+RegistrationLimits registration_limits(const NetsvcConfig& config) {
+  RegistrationLimits limits;
+  limits.max_path_vertices = config.service.max_path_vertices;
+  limits.max_segment_samples = config.service.max_segment_samples;
+  limits.altitudes_m = radio_map_altitudes_m(config);
+  return limits;
+}
+
+RegistrationCheck check_registration(const msg::Registration& sample, const Scenario& base,
+                                     const RegistrationLimits& limits) {
   RegistrationCheck check;
   dds::RegistrationTranslation translation = dds::to_core(sample, base.uav);
   check.registration = std::move(translation.registration);
@@ -145,15 +229,29 @@ RegistrationCheck check_registration(const msg::Registration& sample, const Scen
     errors.push_back(std::move(e));
   }
   const bool waypoints_representable = sample.waypoints().size() <= msg::MAX_WAYPOINTS;
-  check_uav(sample, errors);
+  check_uav(sample, limits, errors);
   double path_length_m = std::nan("");
   if (waypoints_representable) {
-    path_length_m = check_path(sample, check.registration, errors);
+    path_length_m = check_path(sample, check.registration, base.network.area_m, limits, errors);
   }
-  check_sampling(sample, path_length_m, errors);
+  check_sampling(sample, path_length_m, limits, errors);
   check_link(sample, base.network.prb_total, errors);
   check.path_length_m = path_length_m;
   return check;
+}
+
+std::uint64_t registration_cost_samples(const msg::Registration& sample) {
+  const double path_length_m =
+      sample.waypoints().empty() ? sample.path_length_m() : polyline_length_m(sample.waypoints());
+  return saturated_count(
+      segment_samples(path_length_m, sample.segments(), sample.sample_spacing_m()));
+}
+
+std::uint64_t registration_path_vertices(const msg::Registration& sample,
+                                         const std::array<double, 2>& area_m) {
+  if (!sample.waypoints().empty()) return sample.waypoints().size();
+  return saturated_count(kFixedVertices + sample.path_length_m() *
+                                              per_metre_vertices(sample.leg_length_m(), area_m));
 }
 
 MissionPlan make_registration_plan(const MissionWorld& world,

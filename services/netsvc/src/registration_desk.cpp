@@ -23,12 +23,16 @@ std::string joined(const FieldErrors& errors) {
 
 void RegistrationDesk::handle(const msg::Registration& sample, const dds::WriterGuid& writer) {
   Counters::bump(counters_.registrations_received);
-  const RegistrationCheck check = check_registration(sample, worlds_.base());
+  const RegistrationCheck check = check_registration(sample, worlds_.base(), limits_);
   RegistrationRequest request;
   request.uav_id = sample.uav_id();
   request.writer = writer;
   request.fields_ok = check.ok();
   if (!check.ok()) request.field_errors = joined(check.errors);
+  // What the mission holds for its whole flight, counted against the fleet's bound.
+  if (check.ok()) {
+    request.path_vertices = registration_path_vertices(sample, worlds_.base().network.area_m);
+  }
   request.same_mission = [&sample](const MissionIdentity& identity, const Trajectory& path) {
     return same_mission(sample, identity, path);
   };
@@ -43,14 +47,20 @@ void RegistrationDesk::handle(const msg::Registration& sample, const dds::Writer
     const dds::UavRegistration& registration = check.registration;
     prepared.identity = mission_identity(sample);
     prepared.world = worlds_.get(registration.prb_uav, registration.target_rate_bps);
+    // The altitude is one of the served ones, built at configure for the scenario's link
+    // values; a world of other link values builds its map now, so that no segment worker
+    // builds one (under the world's lock, on every core) while other UAVs wait for it.
+    if (prepared.world->scenario().radio_map.enabled) {
+      prepared.world->radio_map(registration.uav.altitude_m);
+    }
     prepared.mission = std::make_shared<Mission>(
         prepared.world->make_mission(make_registration_plan(*prepared.world, registration)));
   } catch (const std::exception& e) {
-    store_.reject(sample.uav_id(), msg::REASON_INTERNAL_ERROR,
+    store_.reject(request, msg::REASON_INTERNAL_ERROR,
                   std::string("the mission could not be built: ") + e.what());
     return;
   }
-  store_.admit(sample.uav_id(), writer, std::move(prepared));
+  store_.admit(request, std::move(prepared));
 }
 
 }  // namespace skylink::netsvc

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "skylink/config/validate_scenario.hpp"
 #include "skylink/dds/uav_id_filter.hpp"
 
 namespace skylink::netsvc {
@@ -18,10 +19,23 @@ namespace skylink::netsvc {
 namespace {
 
 constexpr const char* kSection = "service";
-const std::vector<std::string> kKeys{"domain_id",      "qos_file",           "partition",
-                                     "shard_uav_ids",  "udp_only",           "clock",
-                                     "time_scale",     "command_deadline_s", "done_linger_s",
-                                     "worker_threads", "max_uavs",           "summary_period_s"};
+const std::vector<std::string> kKeys{"domain_id",
+                                     "qos_file",
+                                     "partition",
+                                     "shard_uav_ids",
+                                     "udp_only",
+                                     "clock",
+                                     "time_scale",
+                                     "command_deadline_s",
+                                     "done_linger_s",
+                                     "worker_threads",
+                                     "max_uavs",
+                                     "summary_period_s",
+                                     "max_path_vertices",
+                                     "max_segment_samples",
+                                     "altitudes_m",
+                                     "max_uavs_per_participant",
+                                     "max_live_path_vertices"};
 
 std::string field(const std::string& key) {
   return std::string(kSection) + "." + key;
@@ -68,6 +82,27 @@ void read_integer(const YAML::Node& node, const std::string& key, long long lo, 
     return;
   }
   out = static_cast<Int>(value);
+}
+
+// A sequence of numbers (or null for none); an error names the key or the element.
+void read_numbers(const YAML::Node& node, const std::string& key, std::vector<double>& out,
+                  FieldErrors& errors) {
+  if (node.IsNull()) {
+    out.clear();
+    return;
+  }
+  if (!node.IsSequence()) {
+    errors.push_back({field(key), scalar_text(node), "a list of numbers, e.g. [150, 120]"});
+    return;
+  }
+  std::vector<double> values;
+  bool ok = true;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    double value = 0.0;
+    ok = read_scalar(node[i], fmt::format("{}[{}]", key, i), "a number", value, errors) && ok;
+    values.push_back(value);
+  }
+  if (ok) out = std::move(values);
 }
 
 void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
@@ -117,6 +152,17 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     read_integer(node, key, 1, kMaxUavs, c.max_uavs, errors);
   } else if (key == "summary_period_s") {
     read_scalar(node, key, "a number of seconds", c.summary_period_s, errors);
+  } else if (key == "max_path_vertices") {
+    read_integer(node, key, kMinPathVertices, kMaxPathVertices, c.max_path_vertices, errors);
+  } else if (key == "max_segment_samples") {
+    read_integer(node, key, 1, kMaxSegmentSamples, c.max_segment_samples, errors);
+  } else if (key == "altitudes_m") {
+    read_numbers(node, key, c.altitudes_m, errors);
+  } else if (key == "max_uavs_per_participant") {
+    read_integer(node, key, 0, kMaxUavs, c.max_uavs_per_participant, errors);
+  } else if (key == "max_live_path_vertices") {
+    read_integer(node, key, 0, static_cast<long long>(kMaxLivePathVertices),
+                 c.max_live_path_vertices, errors);
   } else {
     errors.push_back({field(key), "(unknown key)", "one of " + joined_keys()});
   }
@@ -170,6 +216,36 @@ FieldErrors validate_service_config(const ServiceConfig& c) {
         {field("max_uavs"), std::to_string(c.max_uavs), fmt::format("[1, {}]", kMaxUavs)});
   }
   check_range("summary_period_s", c.summary_period_s, 0.0, kMaxDuration_s, false, errors);
+  if (c.max_path_vertices < kMinPathVertices || c.max_path_vertices > kMaxPathVertices) {
+    errors.push_back({field("max_path_vertices"), std::to_string(c.max_path_vertices),
+                      fmt::format("[{}, {}]", kMinPathVertices, kMaxPathVertices)});
+  }
+  if (c.max_segment_samples < 1 || c.max_segment_samples > kMaxSegmentSamples) {
+    errors.push_back({field("max_segment_samples"), std::to_string(c.max_segment_samples),
+                      fmt::format("[1, {}]", kMaxSegmentSamples)});
+  }
+  if (c.max_uavs_per_participant < 0 || c.max_uavs_per_participant > c.max_uavs) {
+    errors.push_back({field("max_uavs_per_participant"), std::to_string(c.max_uavs_per_participant),
+                      fmt::format("[0, max_uavs = {}] (0 = max_uavs)", c.max_uavs)});
+  }
+  if (c.max_live_path_vertices > kMaxLivePathVertices) {
+    errors.push_back({field("max_live_path_vertices"), std::to_string(c.max_live_path_vertices),
+                      fmt::format("[0, {}] (0 = no bound)", kMaxLivePathVertices)});
+  }
+  if (c.altitudes_m.size() > kMaxAltitudes) {
+    errors.push_back({field("altitudes_m"), fmt::format("{} altitudes", c.altitudes_m.size()),
+                      fmt::format("at most {} (one radio map each)", kMaxAltitudes)});
+  }
+  for (auto it = c.altitudes_m.begin(); it != c.altitudes_m.end(); ++it) {
+    const std::string key = fmt::format("altitudes_m[{}]", it - c.altitudes_m.begin());
+    if (!(std::isfinite(*it) && *it > kMinAltitude_m && *it <= kMaxAltitude_m)) {
+      errors.push_back(
+          {field(key), fmt::format("{}", *it),
+           fmt::format("({}, {}] (TR 36.777 UMa-AV)", kMinAltitude_m, kMaxAltitude_m)});
+    } else if (std::find(c.altitudes_m.begin(), it, *it) != it) {
+      errors.push_back({field(key), fmt::format("{}", *it), "an altitude not listed before"});
+    }
+  }
   return errors;
 }
 
@@ -242,8 +318,21 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::Key << "worker_threads" << YAML::Value << c.worker_threads;
   out << YAML::Key << "max_uavs" << YAML::Value << c.max_uavs;
   out << YAML::Key << "summary_period_s" << YAML::Value << fmt::format("{}", c.summary_period_s);
+  out << YAML::Key << "max_path_vertices" << YAML::Value << c.max_path_vertices;
+  out << YAML::Key << "max_segment_samples" << YAML::Value << c.max_segment_samples;
+  out << YAML::Key << "altitudes_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const double h : c.altitudes_m) out << fmt::format("{}", h);
+  out << YAML::EndSeq;
+  out << YAML::Key << "max_uavs_per_participant" << YAML::Value << c.max_uavs_per_participant;
+  out << YAML::Key << "max_live_path_vertices" << YAML::Value << c.max_live_path_vertices;
   out << YAML::EndMap << YAML::EndMap;
   return out.c_str();
+}
+
+std::vector<double> radio_map_altitudes_m(const NetsvcConfig& config) {
+  if (!config.scenario.radio_map.enabled) return {};
+  if (config.service.altitudes_m.empty()) return {config.scenario.uav.altitude_m};
+  return config.service.altitudes_m;
 }
 
 }  // namespace skylink::netsvc

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "skylink/dds/writer_identity.hpp"
 #include "skylink/statusPubSubTypes.h"
 
 namespace skylink::dds {
@@ -18,13 +19,27 @@ struct MissionEcho {
   double v_step_mps = 0.0;     // spacing of the speed set
 };
 
+// The key of a status instance: the uav_id and the DataWriter whose Registration it answers.
+// Each registration has its own instance, so an answer to another participant's registration
+// of the same uav_id never replaces an agent's own.
+struct StatusKey {
+  std::uint32_t uav_id = 0;
+  WriterGuid registration_writer;
+};
+
 // accepted = true, REASON_OK, reason "".
-msg::RegistrationStatus accepted_status(std::uint32_t uav_id, const MissionEcho& echo);
+msg::RegistrationStatus accepted_status(const StatusKey& key, const MissionEcho& echo);
 
 // accepted = false with `reason_code` (msg::REASON_*). A reason longer than
 // msg::MAX_REASON_LENGTH is cut to it with a visible "..." (fastddsgen's fixed_string would cut
 // silently). The echo fields are 0.
-msg::RegistrationStatus rejected_status(std::uint32_t uav_id, std::uint16_t reason_code,
+msg::RegistrationStatus rejected_status(const StatusKey& key, std::uint16_t reason_code,
                                         const std::string& reason);
+
+// A sample holding only the key, for unregister_instance.
+msg::RegistrationStatus status_key_sample(const StatusKey& key);
+
+// The registration writer a status answers.
+WriterGuid registration_writer_of(const msg::RegistrationStatus& status);
 
 }  // namespace skylink::dds

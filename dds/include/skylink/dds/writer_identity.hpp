@@ -12,6 +12,8 @@
 
 #include <fastdds/rtps/common/Guid.h>
 
+#include <array>
+#include <cstdint>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <string>
 
@@ -34,6 +36,12 @@ enum class OriginLevel : unsigned char {
 // True if the sample comes from `owner` at the given level.
 bool written_by(const eprosima::fastdds::dds::SampleInfo& info, const WriterGuid& owner,
                 OriginLevel level);
+
+// A GUID as the 16 octets RTPS sends (12 of prefix, 4 of entity id), the IDL's
+// `octet registration_writer[16]`, and back.
+using GuidOctets = std::array<std::uint8_t, 16>;
+GuidOctets to_octets(const WriterGuid& guid);
+WriterGuid from_octets(const GuidOctets& octets);
 
 // The GUID as Fast DDS prints it ("<prefix bytes>|<entity id bytes>"), for logs.
 std::string to_string(const WriterGuid& guid);

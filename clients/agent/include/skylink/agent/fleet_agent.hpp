@@ -54,6 +54,12 @@ struct FleetCounters {
   std::uint64_t status_stale = 0;       // written before this process registered the UAV
   std::uint64_t commands = 0;           // SpeedCommands written
   std::uint64_t commands_deferred = 0;  // first commands held until the service's reader matched
+  // Samples for a hosted UAV that the agent does not act on (docs/dds.md, "Threat model"):
+  std::uint64_t status_not_ours = 0;  // answers to another writer's registration of the uav_id
+  std::uint64_t status_impostor = 0;  // statuses of a flight from other than its service
+  std::uint64_t kpi_impostor = 0;     // KPIs from other than the service that accepted the UAV
+  std::uint64_t restarts_held = 0;    // acceptances from a second service, held while the first
+                                      // one's status writer is still matched
 };
 
 struct UavResult {

@@ -3,19 +3,29 @@
 // value and the allowed range (deploy/config/netsvc.yaml documents every key).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "skylink/common/field_error.hpp"
 #include "skylink/config/scenario.hpp"
 
 namespace skylink::netsvc {
 
+// Defaults of the registration bounds (deploy/config/netsvc.yaml says why).
+inline constexpr std::uint32_t kDefaultMaxPathVertices = 4096;
+inline constexpr std::uint32_t kDefaultMaxSegmentSamples = 5000;
+
 // lockstep: a segment is flown and its KPI published as soon as its command arrives.
 // realtime: the KPI is published duration_s * time_scale seconds (wall) after the command.
 enum class ClockMode : std::uint8_t { lockstep, realtime };
 
 const char* clock_name(ClockMode clock);
+
+// 10^7 vertices, ~400 MB of trajectories: 26 times a full fleet (max_uavs) of the paper's
+// missions (38 vertices each).
+inline constexpr std::uint64_t kDefaultMaxLivePathVertices = 10'000'000;
 
 struct ServiceConfig {
   std::uint32_t domain_id = 0;  // DDS domain; 0..232 with the default port mapping
@@ -32,6 +42,18 @@ struct ServiceConfig {
   int worker_threads = 0;            // segment workers; 0 = one per core
   int max_uavs = 10'000;             // live UAVs (registered or flying) at most
   double summary_period_s = 5.0;     // periodic summary line; 0 = none
+  // Bounds on one registration (registration_check.hpp): the trajectory's vertices (its
+  // memory for the whole flight) and the link samples of one segment (one command's compute).
+  std::uint32_t max_path_vertices = kDefaultMaxPathVertices;
+  std::uint32_t max_segment_samples = kDefaultMaxSegmentSamples;
+  // With radio_map.enabled: the altitudes served, each with a radio map built at configure;
+  // empty = the scenario's uav.altitude_m only. Ignored without the radio map.
+  std::vector<double> altitudes_m;
+  // Bounds over all live UAVs: the live UAVs one participant may hold (0 = max_uavs), so one
+  // participant cannot take the capacity from the others, and the trajectory vertices of all
+  // live missions together (their memory).
+  int max_uavs_per_participant = 0;
+  std::uint64_t max_live_path_vertices = kDefaultMaxLivePathVertices;
 };
 
 // Ranges (also in deploy/config/netsvc.yaml).
@@ -40,6 +62,12 @@ inline constexpr double kMaxTimeScale = 1e6;
 inline constexpr double kMaxDuration_s = 86'400.0;
 inline constexpr int kMaxWorkerThreads = 1024;
 inline constexpr int kMaxUavs = 1'000'000;
+// Room for an RD path of a few legs: its vertex bound is 4, plus 3 a leg, plus the area term.
+inline constexpr std::uint32_t kMinPathVertices = 16;
+inline constexpr std::uint32_t kMaxPathVertices = 1'000'000;
+inline constexpr std::uint32_t kMaxSegmentSamples = 1'000'000;
+inline constexpr std::uint64_t kMaxLivePathVertices = 1'000'000'000;
+inline constexpr std::size_t kMaxAltitudes = 16;  // radio maps held: 58 MB each for the paper
 
 // Every field against its range; all errors at once. Field names are "service.<key>".
 FieldErrors validate_service_config(const ServiceConfig& config);
@@ -68,5 +96,10 @@ struct NetsvcConfig {
   Scenario scenario;  // the network, link and power models; missions come from registrations
   ServiceConfig service;
 };
+
+// The altitudes the service builds radio maps for at configure and accepts registrations at:
+// service.altitudes_m, or the scenario's uav.altitude_m when that is empty. Empty when
+// radio_map.enabled is false (the exact model serves every altitude, no map is built).
+std::vector<double> radio_map_altitudes_m(const NetsvcConfig& config);
 
 }  // namespace skylink::netsvc
