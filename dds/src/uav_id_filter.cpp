@@ -80,6 +80,43 @@ std::vector<std::string> uav_id_filter_parameters(const std::vector<UavIdRange>&
   return parameters;
 }
 
+std::string registrant_filter_parameter(const RegistrantOctets& octets) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string text(kRegistrantParameterPrefix);
+  for (const std::uint8_t octet : octets) {
+    text += kHex[octet >> 4];
+    text += kHex[octet & 0x0f];
+  }
+  return text;
+}
+
+std::optional<RegistrantOctets> parse_registrant_filter_parameter(std::string_view text) {
+  const std::string_view prefix(kRegistrantParameterPrefix);
+  if (text.substr(0, prefix.size()) != prefix) return std::nullopt;
+  const std::string_view hex = text.substr(prefix.size());
+  RegistrantOctets octets{};
+  if (hex.size() != 2 * octets.size()) return std::nullopt;
+  for (std::size_t i = 0; i < octets.size(); ++i) {
+    const auto [end, error] =
+        std::from_chars(hex.data() + 2 * i, hex.data() + 2 * i + 2, octets[i], 16);
+    if (error != std::errc() || end != hex.data() + 2 * i + 2) return std::nullopt;
+  }
+  return octets;
+}
+
+std::optional<RegistrantOctets> serialized_registrant(const unsigned char* data,
+                                                      std::uint32_t length) {
+  // Encapsulation (4 bytes), uav_id (4), then octet[16], unaligned: the same in either
+  // byte order.
+  constexpr std::uint32_t kOffset = 8;
+  RegistrantOctets octets{};
+  if (data == nullptr || length < kOffset + octets.size() || data[0] != 0 || data[1] > 1) {
+    return std::nullopt;
+  }
+  std::copy(data + kOffset, data + kOffset + octets.size(), octets.begin());
+  return octets;
+}
+
 std::optional<std::uint32_t> serialized_uav_id(const unsigned char* data, std::uint32_t length) {
   // RTPS encapsulation header (2 bytes scheme, 2 bytes options), then the first member,
   // aligned at 0 (OMG DDS-XTypes 1.3, 7.6.3.1; CDR_BE = 0x0000, CDR_LE = 0x0001).
@@ -103,7 +140,11 @@ bool UavIdFilter::accepts(std::uint32_t uav_id) const {
 bool UavIdFilter::evaluate(const SerializedPayload& payload, const FilterSampleInfo&,
                            const GUID_t&) const {
   const std::optional<std::uint32_t> id = serialized_uav_id(payload.data, payload.length);
-  return !id || accepts(*id);
+  if (id && !accepts(*id)) return false;
+  if (!registrant_) return true;
+  const std::optional<RegistrantOctets> writer =
+      serialized_registrant(payload.data, payload.length);
+  return !writer || *writer == *registrant_;
 }
 
 fdds::IContentFilterFactory::ReturnCode_t UavIdFilterFactory::create_content_filter(
@@ -114,25 +155,43 @@ fdds::IContentFilterFactory::ReturnCode_t UavIdFilterFactory::create_content_fil
       !is_skylink_type(type_name)) {
     return ReturnCode::RETCODE_BAD_PARAMETER;
   }
-  // On an update of the parameters only, Fast DDS passes no expression.
-  if (filter_expression != nullptr && std::strcmp(filter_expression, kUavIdFilterExpression) != 0) {
+  // On an update of the parameters only, Fast DDS passes no expression: the parameters tell.
+  const bool with_registrant_expression =
+      filter_expression != nullptr &&
+      std::strcmp(filter_expression, kUavIdAndRegistrantFilterExpression) == 0;
+  if (filter_expression != nullptr && !with_registrant_expression &&
+      std::strcmp(filter_expression, kUavIdFilterExpression) != 0) {
     return ReturnCode::RETCODE_BAD_PARAMETER;
   }
   std::vector<UavIdRange> ranges;
+  std::optional<RegistrantOctets> registrant;
   ranges.reserve(filter_parameters.length());
   try {
     for (fdds::LoanableCollection::size_type i = 0; i < filter_parameters.length(); ++i) {
       if (filter_parameters[i] == nullptr) return ReturnCode::RETCODE_BAD_PARAMETER;
-      ranges.push_back(parse_uav_id_range(filter_parameters[i]));
+      const std::string_view parameter = filter_parameters[i];
+      if (parameter.rfind(kRegistrantParameterPrefix, 0) == 0) {
+        if (registrant) return ReturnCode::RETCODE_BAD_PARAMETER;  // one at most
+        registrant = parse_registrant_filter_parameter(parameter);
+        if (!registrant) return ReturnCode::RETCODE_BAD_PARAMETER;
+      } else {
+        ranges.push_back(parse_uav_id_range(parameter));
+      }
     }
   } catch (const std::invalid_argument&) {
     return ReturnCode::RETCODE_BAD_PARAMETER;  // the previous instance, if any, stays
   }
   if (ranges.empty()) return ReturnCode::RETCODE_BAD_PARAMETER;
+  // The registrant is the status's key member: only there, and only with its expression.
+  if (registrant && (std::strcmp(type_name, type_name_of<msg::RegistrationStatus>().c_str()) != 0 ||
+                     (filter_expression != nullptr && !with_registrant_expression))) {
+    return ReturnCode::RETCODE_BAD_PARAMETER;
+  }
+  if (with_registrant_expression && !registrant) return ReturnCode::RETCODE_BAD_PARAMETER;
   // Ours (the factory made it), and an update replaces it. IContentFilter has no virtual
   // destructor: delete through the derived type.
   delete static_cast<UavIdFilter*>(filter_instance);
-  filter_instance = new UavIdFilter(std::move(ranges));
+  filter_instance = new UavIdFilter(std::move(ranges), registrant);
   return ReturnCode::RETCODE_OK;
 }
 

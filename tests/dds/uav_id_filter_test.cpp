@@ -5,7 +5,10 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "skylink/dds/topic_traits.hpp"
 #include "support/sample_factory.hpp"
@@ -85,6 +88,84 @@ TEST(UavIdFilter, PassesItsRangesAndUnreadableSamples) {
   }
   SerializedPayload_t key_only(0);  // e.g. a dispose without a serialized key
   EXPECT_TRUE(filter.evaluate(key_only, {}, {}));
+}
+
+RegistrantOctets some_registrant(std::uint8_t first) {
+  RegistrantOctets octets{};
+  for (std::size_t i = 0; i < octets.size(); ++i) {
+    octets[i] = static_cast<std::uint8_t>(first + 17 * i);
+  }
+  return octets;
+}
+
+msg::RegistrationStatus status_of(std::uint32_t id, const RegistrantOctets& registrant) {
+  msg::RegistrationStatus status;
+  status.uav_id(id);
+  status.registration_writer(registrant);
+  status.reason("some text after the key");
+  return status;
+}
+
+TEST(RegistrantFilter, TheParameterIsThe32HexDigitsOfTheGuid) {
+  const RegistrantOctets octets = some_registrant(0xf0);
+  const std::string text = registrant_filter_parameter(octets);
+  EXPECT_EQ(text.rfind("registration_writer=f001", 0), 0u) << text;
+  EXPECT_EQ(text.size(), std::string("registration_writer=").size() + 32);
+  EXPECT_EQ(parse_registrant_filter_parameter(text), octets);
+  const std::vector<std::string> bads{
+      "registration_writer=", "registration_writer=0g" + text.substr(22), text + "0",
+      text.substr(0, text.size() - 1), "17"};
+  for (const std::string& bad : bads) {
+    EXPECT_FALSE(parse_registrant_filter_parameter(bad)) << bad;
+  }
+}
+
+TEST(RegistrantFilter, ReadsTheStatusKeyAndPassesOnlyThatWriter) {
+  const RegistrantOctets mine = some_registrant(1);
+  const auto payload = serialize(status_of(7, mine));
+  EXPECT_EQ(serialized_registrant(payload.data, payload.length), mine);
+  const UavIdFilter filter({{2, 8}}, mine);
+  EXPECT_TRUE(filter.evaluate(payload, {}, {}));
+  EXPECT_FALSE(filter.evaluate(serialize(status_of(7, some_registrant(2))), {}, {}));
+  EXPECT_FALSE(filter.evaluate(serialize(status_of(9, mine)), {}, {}));
+  SerializedPayload_t key_only(0);
+  EXPECT_TRUE(filter.evaluate(key_only, {}, {}));
+}
+
+TEST(RegistrantFilter, TheFactoryTakesItOnlyForStatusesWithItsExpression) {
+  UavIdFilterFactory factory;
+  const std::string status_type = TopicTraits<msg::RegistrationStatus>::PubSubType().getName();
+  const std::string kpi_type = TopicTraits<msg::LinkKpi>::PubSubType().getName();
+  const std::string registrant = registrant_filter_parameter(some_registrant(3));
+  const auto create = [&](const std::string& type, const char* expression,
+                          std::vector<std::string> parameters) {
+    using Size = eprosima::fastdds::dds::LoanableCollection::size_type;
+    eprosima::fastdds::dds::LoanableSequence<const char*> seq;
+    seq.length(static_cast<Size>(parameters.size()));
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      seq[static_cast<Size>(i)] = parameters[i].c_str();
+    }
+    eprosima::fastdds::dds::IContentFilter* instance = nullptr;
+    const auto code = factory.create_content_filter(kUavIdFilterClass, type.c_str(), nullptr,
+                                                    expression, seq, instance);
+    const bool ok = code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+    std::optional<RegistrantOctets> made;
+    if (ok) made = static_cast<UavIdFilter*>(instance)->registrant();
+    if (instance != nullptr) factory.delete_content_filter(kUavIdFilterClass, instance);
+    return std::make_pair(ok, made);
+  };
+  EXPECT_EQ(create(status_type, kUavIdAndRegistrantFilterExpression, {"1-5", registrant}),
+            std::make_pair(true, std::optional<RegistrantOctets>(some_registrant(3))));
+  // The expression without its parameter, the parameter without its expression, twice, or on
+  // another type: refused.
+  EXPECT_FALSE(create(status_type, kUavIdAndRegistrantFilterExpression, {"1-5"}).first);
+  EXPECT_FALSE(create(status_type, kUavIdFilterExpression, {"1-5", registrant}).first);
+  EXPECT_FALSE(
+      create(status_type, kUavIdAndRegistrantFilterExpression, {"1", registrant, registrant})
+          .first);
+  EXPECT_FALSE(create(kpi_type, kUavIdAndRegistrantFilterExpression, {"1", registrant}).first);
+  EXPECT_EQ(create(status_type, kUavIdFilterExpression, {"1-5"}),
+            std::make_pair(true, std::optional<RegistrantOctets>()));
 }
 
 }  // namespace

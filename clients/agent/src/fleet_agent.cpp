@@ -23,6 +23,22 @@ void FleetAgent::start() {
   if (m.started) throw std::logic_error("FleetAgent::start: already started");
   m.started = true;
   const auto t0 = Clock::now();
+  // Registrations go out once a service reads them: written earlier, a registration reaches a
+  // service only with the TRANSIENT_LOCAL history after the match, later than a copy a
+  // participant already matched could make of it (docs/dds.md, "Threat model"). At most
+  // timeout_s; the UAVs' silence is counted from t0 either way.
+  for (const auto& slot : m.slots) {
+    const std::lock_guard lock(slot->mutex);
+    slot->last_heard = t0;
+  }
+  const auto service_deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(
+               std::chrono::duration<double>(std::max(m.config.timeout_s, 0.0)));
+  {
+    std::unique_lock lock(m.wake_mutex);
+    m.wake.wait_until(lock, service_deadline,
+                      [&] { return m.stop_requested || m.service_present(); });
+  }
   const auto ramp = std::chrono::duration<double>(std::max(m.config.registration_ramp_s, 0.0));
   for (std::size_t k = 0; k < m.slots.size(); ++k) {
     const auto& slot = m.slots[k];
@@ -36,7 +52,6 @@ void FleetAgent::start() {
     {
       const std::lock_guard lock(slot->mutex);
       slot->registered_at_s = now_source_s();
-      slot->last_heard = Clock::now();
     }
     // Without the lock: the answer may come back in this very thread (see Pending).
     const ReturnCode rc = m.registration_writer->write(&registration, fdds::HANDLE_NIL);
@@ -69,6 +84,7 @@ FleetOutcome FleetAgent::run(const std::function<void(const FleetProgress&)>& pr
       seen = m.wake_epoch;
     }
     m.flush_deferred();
+    m.flush_held_answers();
     m.flush_held_restarts();
     m.check_timeouts();
     const auto now = Clock::now();

@@ -55,9 +55,18 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
         "dropping the ids in between",
         format_uav_ids(config.uav_ids), config.uav_ids.front(), config.uav_ids.back());
   }
+  // The registration writer first: the status filter names it.
+  dds::WriterOptions registration_options;
+  registration_options.listener = &registration_listener;
+  registration_options.mask = fdds::StatusMask::publication_matched();
+  registration_writer =
+      &participant->create_writer(dds::TopicId::registration, registration_options);
+  registration_writer_guid = registration_writer->guid();
+  const UavFilter status_filter =
+      make_status_filter(config.uav_ids, dds::to_octets(registration_writer_guid));
   auto& status_topic = participant->create_filtered_topic(
       dds::TopicId::registration_status, std::string(dds::kRegistrationStatusTopic) + "/agent",
-      filter.expression, filter.parameters, filter.filter_class);
+      status_filter.expression, status_filter.parameters, status_filter.filter_class);
   auto& kpi_topic = participant->create_filtered_topic(
       dds::TopicId::link_kpi, std::string(dds::kLinkKpiTopic) + "/agent", filter.expression,
       filter.parameters, filter.filter_class);
@@ -76,8 +85,6 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   command_options.listener = &command_listener;
   command_options.mask = fdds::StatusMask::publication_matched();
   command_writer = &participant->create_writer(dds::TopicId::speed_command, command_options);
-  registration_writer = &participant->create_writer(dds::TopicId::registration);
-  registration_writer_guid = registration_writer->guid();
   agent_logger()->debug("uavs={}: filter \"{}\"", format_uav_ids(config.uav_ids),
                         filter.expression);
 }
@@ -212,13 +219,21 @@ void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& 
       ++status_stale;  // an answer to an earlier flight of this uav_id
       return;
     }
-    slot.last_heard = Clock::now();
-    if (agent.on_status(status)) {
-      slot.status_writer = writer;
-      slot.last_status_at_s = written_at_s;
-      slot.accepted_once = true;
-      send_first_command(slot, pending);
+    // A flight that was never accepted cannot have expired: only an impostor says so.
+    if (!status.accepted() && status.reason_code() == msg::REASON_EXPIRED) {
+      ++status_impostor;
+      return;
     }
+    // The first answer counts only from a service: a participant that also reads our
+    // commands. Until its command reader matches ours, the answer is held.
+    if (!service_reader_matched(writer)) {
+      if (!slot.held_answer) ++held_answers;
+      slot.held_answer = status;
+      slot.held_answer_writer = writer;
+      slot.held_answer_at_s = written_at_s;
+      return;
+    }
+    answer_waiting(slot, status, writer, written_at_s, pending);
     return;
   }
 
@@ -264,6 +279,60 @@ void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& 
   }
   slot.last_heard = Clock::now();
   restart_flight(slot, status, writer, written_at_s, pending);
+}
+
+void FleetAgent::Impl::answer_waiting(Slot& slot, const msg::RegistrationStatus& status,
+                                      const dds::WriterGuid& writer, double written_at_s,
+                                      Pending& pending) {
+  if (slot.held_answer) {
+    slot.held_answer.reset();
+    --held_answers;
+  }
+  slot.last_heard = Clock::now();
+  if (slot.agent.on_status(status)) {
+    slot.status_writer = writer;
+    slot.last_status_at_s = written_at_s;
+    slot.accepted_once = true;
+    send_first_command(slot, pending);
+  }
+}
+
+void FleetAgent::Impl::flush_held_answers() {
+  if (held_answers == 0) return;
+  for (const auto& slot : slots) {
+    with_slot(*slot, [&](Pending& pending) {
+      if (!slot->held_answer) return;
+      if (slot->agent.state() != UavState::waiting) {
+        slot->held_answer.reset();
+        --held_answers;
+        return;
+      }
+      if (!service_reader_matched(slot->held_answer_writer)) return;
+      const msg::RegistrationStatus status = *slot->held_answer;
+      answer_waiting(*slot, status, slot->held_answer_writer, slot->held_answer_at_s, pending);
+    });
+  }
+}
+
+void FleetAgent::Impl::on_registration_reader_matched(
+    const fdds::PublicationMatchedStatus& status) {
+  const rtps::GUID_t reader = rtps::iHandle2GUID(status.last_subscription_handle);
+  {
+    const std::lock_guard lock(matched_mutex);
+    if (status.current_count_change > 0) {
+      registration_prefixes.insert(reader.guidPrefix);
+    } else if (status.current_count_change < 0) {
+      const auto it = registration_prefixes.find(reader.guidPrefix);
+      if (it != registration_prefixes.end()) registration_prefixes.erase(it);
+    }
+  }
+  notify();  // start() waits for a service
+}
+
+bool FleetAgent::Impl::service_present() {
+  const std::lock_guard lock(matched_mutex);
+  return std::any_of(registration_prefixes.begin(), registration_prefixes.end(),
+                     [&](const rtps::GuidPrefix_t& p) { return matched_prefixes.count(p) > 0; });
 }
 
 void FleetAgent::Impl::restart_flight(Slot& slot, const msg::RegistrationStatus& status,

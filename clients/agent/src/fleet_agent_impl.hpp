@@ -49,6 +49,11 @@ struct Slot {
   std::optional<msg::RegistrationStatus> held_restart;
   dds::WriterGuid held_restart_writer;
   double held_restart_at_s = 0.0;
+  // The first answer, from a participant whose speed_command reader has not matched ours
+  // (yet): held until it has (a service), never acted on otherwise.
+  std::optional<msg::RegistrationStatus> held_answer;
+  dds::WriterGuid held_answer_writer;
+  double held_answer_at_s = 0.0;
   bool command_deferred = false;
   // The last command written (FleetConfig::on_loop): its segment and when.
   std::uint32_t command_segment = 0;
@@ -93,6 +98,13 @@ struct FleetAgent::Impl {
   void take_kpis(fdds::DataReader& reader);
   void take_statuses(fdds::DataReader& reader);
   void on_command_reader_matched(const fdds::PublicationMatchedStatus& status);
+  void on_registration_reader_matched(const fdds::PublicationMatchedStatus& status);
+  // A service is there: one participant reads both our registrations and our commands.
+  bool service_present();
+  // Acts on the held first answers whose writer's participant now reads our commands.
+  void flush_held_answers();
+  void answer_waiting(Slot& slot, const msg::RegistrationStatus& status,
+                      const dds::WriterGuid& writer, double written_at_s, Pending& pending);
   void handle_status(Slot& slot, const msg::RegistrationStatus& status,
                      const fdds::SampleInfo& info, Pending& pending);
   bool service_reader_matched(const dds::WriterGuid& service_writer);
@@ -128,6 +140,14 @@ struct FleetAgent::Impl {
     }
     Impl& impl;
   };
+  struct RegistrationListener : fdds::DataWriterListener {
+    explicit RegistrationListener(Impl& i) : impl(i) {}
+    void on_publication_matched(fdds::DataWriter*,
+                                const fdds::PublicationMatchedStatus& status) override {
+      impl.on_registration_reader_matched(status);
+    }
+    Impl& impl;
+  };
 
   const AgentProfile& profile;
   FleetConfig config;
@@ -138,6 +158,7 @@ struct FleetAgent::Impl {
       status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0}, status_not_ours{0},
       status_impostor{0}, kpi_impostor{0}, restarts_held{0};
   std::atomic<std::size_t> held_restarts{0};
+  std::atomic<std::size_t> held_answers{0};
   std::atomic<std::size_t> terminal{0};
   std::atomic<std::size_t> deferred{0};
   std::atomic<bool> stop_requested{false};
@@ -150,8 +171,9 @@ struct FleetAgent::Impl {
   std::uint64_t wake_epoch = 0;  // guarded by wake_mutex
 
   std::mutex matched_mutex;
-  std::multiset<rtps::GuidPrefix_t> matched_prefixes;  // participants reading our commands
-  std::set<dds::WriterGuid> matched_status_writers;    // services answering registrations
+  std::multiset<rtps::GuidPrefix_t> matched_prefixes;       // participants reading our commands
+  std::multiset<rtps::GuidPrefix_t> registration_prefixes;  // ... reading our registrations
+  std::set<dds::WriterGuid> matched_status_writers;         // services answering registrations
 
   // Every SpeedCommand goes out through it; alive whenever a listener can run.
   CommandOutbox outbox{[this](const msg::SpeedCommand& c) { write_command(c); }};
@@ -159,6 +181,7 @@ struct FleetAgent::Impl {
   KpiListener kpi_listener{*this};
   StatusListener status_listener{*this};
   CommandListener command_listener{*this};
+  RegistrationListener registration_listener{*this};
   // Declared last, destroyed first: deleting it deletes the readers and writers below.
   std::unique_ptr<dds::Participant> participant;
   fdds::DataReader* kpi_reader = nullptr;

@@ -21,4 +21,12 @@ UavFilter make_uav_filter(const std::vector<std::uint32_t>& ascending_ids,
   return filter;
 }
 
+UavFilter make_status_filter(const std::vector<std::uint32_t>& ascending_ids,
+                             const dds::RegistrantOctets& registrant) {
+  UavFilter filter = make_uav_filter(ascending_ids, kMaxFilterParameters - 1);
+  filter.expression = dds::kUavIdAndRegistrantFilterExpression;
+  filter.parameters.push_back(dds::registrant_filter_parameter(registrant));
+  return filter;
+}
+
 }  // namespace skylink::agent

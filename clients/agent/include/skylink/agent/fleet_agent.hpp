@@ -88,7 +88,9 @@ class FleetAgent {
   FleetAgent(const FleetAgent&) = delete;
   FleetAgent& operator=(const FleetAgent&) = delete;
 
-  // Writes every UAV's Registration (protocol step 1), over registration_ramp_s. Once.
+  // Waits (at most timeout_s, or until stop()) for a service: a participant whose readers
+  // match both our registration and our speed_command writers. Then writes every UAV's
+  // Registration (protocol step 1), over registration_ramp_s. Once.
   void start();
 
   // Blocks until every UAV is done or failed, or stop() is called (the unfinished UAVs then

@@ -30,4 +30,10 @@ struct UavFilter {
 UavFilter make_uav_filter(const std::vector<std::uint32_t>& ascending_ids,
                           std::size_t max_parameters = kMaxFilterParameters);
 
+// The status reader's filter: the same ids, and only the answers to `registrant`, this
+// process's registration writer (expression kUavIdAndRegistrantFilterExpression; one
+// parameter fewer for the ids).
+UavFilter make_status_filter(const std::vector<std::uint32_t>& ascending_ids,
+                             const dds::RegistrantOctets& registrant);
+
 }  // namespace skylink::agent
