@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -96,14 +97,53 @@ bool forget(std::vector<T*>& list, const T* entity) {
 
 }  // namespace
 
+// Reports remote participants to ParticipantConfig::on_participant. Discovery callbacks are
+// not statuses: they come with StatusMask::none(), which keeps every entity's statuses away
+// from this listener.
+class Participant::DiscoveryListener final : public fdds::DomainParticipantListener {
+ public:
+  explicit DiscoveryListener(std::function<void(const ParticipantEvent&)> callback)
+      : callback_(std::move(callback)) {}
+
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+    ParticipantEvent event;
+    event.prefix = info.info.m_guid.guidPrefix;
+    event.name = info.info.m_participantName.to_string();
+    switch (info.status) {
+      case Status::DISCOVERED_PARTICIPANT:
+      case Status::CHANGED_QOS_PARTICIPANT:
+        event.present = true;
+        break;
+      case Status::REMOVED_PARTICIPANT:
+      case Status::DROPPED_PARTICIPANT:
+        event.present = false;
+        break;
+      default:
+        return;
+    }
+    callback_(event);
+  }
+
+ private:
+  std::function<void(const ParticipantEvent&)> callback_;
+};
+
 Participant::Participant(const ParticipantConfig& config) : config_(config) {
   load_qos_profiles(config_.qos_file);
   fdds::DomainParticipantQos qos = participant_qos(config_.overrides);
   qos.name(config_.name);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const std::string where = "domain " + std::to_string(config_.domain_id) + ": ";
-  participant_ = &check_created(factory->create_participant(config_.domain_id, qos),
-                                where + "create_participant");
+  if (config_.on_participant) {
+    discovery_listener_ = std::make_unique<DiscoveryListener>(config_.on_participant);
+  }
+  participant_ =
+      &check_created(factory->create_participant(config_.domain_id, qos, discovery_listener_.get(),
+                                                 fdds::StatusMask::none()),
+                     where + "create_participant");
   register_type_objects();
   try {
     register_uav_id_filter(*participant_);
@@ -155,7 +195,8 @@ fdds::DataWriter& Participant::create_writer(TopicId id, const WriterOptions& op
 }
 
 fdds::DataReader& Participant::create_reader(TopicId id, const ReaderOptions& options) {
-  fdds::DataReaderQos qos = reader_qos(*subscriber_, id, config_.overrides, options.profile_variant);
+  fdds::DataReaderQos qos =
+      reader_qos(*subscriber_, id, config_.overrides, options.profile_variant);
   if (options.edit_qos) {
     options.edit_qos(qos);
   }

@@ -99,3 +99,16 @@ service:
   # missions. One more is refused with REASON_CAPACITY naming this key. 0 = no bound. Allowed
   # [0, 1000000000]. No flag.
   max_live_path_vertices: 10000000
+
+  # Who may register which uav_ids: a map identity -> ids or ranges, e.g.
+  #   uav_id_owners:
+  #     fleet-a: "1-5000"
+  #     fleet-b: "5001-10000,20000"
+  # The identity is the name the registering participant announces (skylink-agent
+  # --identity). With a map, a registration of a uav_id by any other identity, or of a uav_id
+  # listed for none, is refused with REASON_NOT_ALLOCATED naming the owner; no id may be
+  # listed twice. Without DDS Security any participant can announce any name: this keeps
+  # careless participants off each other's ids (a second fleet, a wrong launcher), not
+  # hostile ones (docs/dds.md, "Threat model"). {} = anyone may register any uav_id, first
+  # come first served. No flag.
+  uav_id_owners: {}

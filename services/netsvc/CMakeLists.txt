@@ -19,6 +19,7 @@ add_library(skylink_netsvc STATIC
   src/service_config.cpp
   src/service_stats.cpp
   src/timer_thread.cpp
+  src/uav_id_owners.cpp
   src/worker_pool.cpp
   src/world_cache.cpp)
 target_include_directories(skylink_netsvc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

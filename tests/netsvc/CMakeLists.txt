@@ -13,6 +13,7 @@ target_link_libraries(skylink_netsvc_test_support
 
 skylink_add_test(netsvc_config_test service_config_test.cpp LIBS skylink_netsvc)
 skylink_add_test(netsvc_registration_check_test registration_check_test.cpp LIBS skylink_netsvc)
+skylink_add_test(netsvc_uav_id_owners_test uav_id_owners_test.cpp LIBS skylink_netsvc)
 skylink_add_test(netsvc_registration_test registration_test.cpp
                  LIBS skylink_netsvc_test_support)
 skylink_add_test(netsvc_registration_limits_test registration_limits_test.cpp

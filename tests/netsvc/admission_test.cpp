@@ -41,6 +41,36 @@ TEST(Admission, StoppingAnswersEverythingShuttingDown) {
   EXPECT_EQ(decide_admission(facts), Admission::shutting_down);
 }
 
+// With an allocation, only the uav_id's identity may register it, whatever else holds; an
+// unknown identity (a participant not discovered) is refused too.
+TEST(Admission, AnIdOfAnotherIdentityIsNotAllocated) {
+  AdmissionFacts facts = existing(UavState::flying, true, true);
+  facts.allocation_applies = true;
+  facts.identity = "fleet-a";
+  facts.allocated_to = "fleet-a";
+  EXPECT_EQ(decide_admission(facts), Admission::answer_again);
+  facts.identity = "squatter";
+  EXPECT_EQ(decide_admission(facts), Admission::not_allocated);
+  EXPECT_EQ(admission_reason(Admission::not_allocated, 17, facts),
+            "uav_id 17 is allocated to 'fleet-a', not to 'squatter' (service.uav_id_owners)");
+  facts.identity = "";
+  EXPECT_EQ(admission_reason(Admission::not_allocated, 17, facts),
+            "uav_id 17 is allocated to 'fleet-a', not to an unknown participant "
+            "(service.uav_id_owners)");
+  facts.identity = "fleet-a";
+  facts.allocated_to.reset();
+  EXPECT_EQ(decide_admission(facts), Admission::not_allocated);
+  EXPECT_EQ(admission_reason(Admission::not_allocated, 17, facts),
+            "uav_id 17 is allocated to no identity, not to 'fleet-a' (service.uav_id_owners)");
+  facts.allocation_applies = false;  // no allocation: first come, first served
+  EXPECT_EQ(decide_admission(facts), Admission::answer_again);
+  // Stopping still comes first.
+  facts.allocation_applies = true;
+  facts.accepting = false;
+  EXPECT_EQ(decide_admission(facts), Admission::shutting_down);
+  EXPECT_EQ(admission_reason_code(Admission::not_allocated), msg::REASON_NOT_ALLOCATED);
+}
+
 TEST(Admission, ALiveUavOfAnotherParticipantIsWrongWriter) {
   for (const UavState state : {UavState::registered, UavState::flying}) {
     AdmissionFacts facts = existing(state, false, true);

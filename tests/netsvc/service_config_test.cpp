@@ -64,6 +64,7 @@ TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
   EXPECT_EQ(c.altitudes_m, d.altitudes_m);
   EXPECT_EQ(c.max_uavs_per_participant, d.max_uavs_per_participant);
   EXPECT_EQ(c.max_live_path_vertices, d.max_live_path_vertices);
+  EXPECT_EQ(c.uav_id_owners, d.uav_id_owners);
   EXPECT_TRUE(validate_service_config(c).empty());
 }
 
@@ -87,6 +88,9 @@ service:
   altitudes_m: [150, 120.5]
   max_uavs_per_participant: 50
   max_live_path_vertices: 123456
+  uav_id_owners:
+    fleet-a: "1-5000"
+    fleet-b: "5001-6000,7000"
 )");
   ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
   const ServiceConfig& c = load.config;
@@ -106,6 +110,8 @@ service:
   EXPECT_EQ(c.altitudes_m, (std::vector<double>{150.0, 120.5}));
   EXPECT_EQ(c.max_uavs_per_participant, 50);
   EXPECT_EQ(c.max_live_path_vertices, 123'456u);
+  EXPECT_EQ(c.uav_id_owners,
+            (std::vector<UavIdAllocation>{{"fleet-a", "1-5000"}, {"fleet-b", "5001-6000,7000"}}));
   EXPECT_EQ(effective_worker_threads(c), 3);
 }
 
@@ -192,6 +198,7 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   c.altitudes_m = {150.0, 100.0 / 3.0};
   c.max_uavs_per_participant = 12;
   c.max_live_path_vertices = 4321;
+  c.uav_id_owners = {{"fleet a", "1-5"}, {"b", "6"}};
   const ServiceConfigLoad load = parse_service_config_text(service_config_to_yaml(c));
   ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
   EXPECT_EQ(load.config.domain_id, c.domain_id);
@@ -208,6 +215,7 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   EXPECT_EQ(load.config.altitudes_m, c.altitudes_m);
   EXPECT_EQ(load.config.max_uavs_per_participant, c.max_uavs_per_participant);
   EXPECT_EQ(load.config.max_live_path_vertices, c.max_live_path_vertices);
+  EXPECT_EQ(load.config.uav_id_owners, c.uav_id_owners);
   // No altitudes: an empty list, read back as none.
   c.altitudes_m.clear();
   const ServiceConfigLoad empty = parse_service_config_text(service_config_to_yaml(c));
@@ -281,6 +289,30 @@ TEST(ServiceConfig, FleetBoundsAreCheckedWithValueAndAllowedRange) {
   c.max_uavs_per_participant = 100;
   c.max_live_path_vertices = 0;
   EXPECT_TRUE(validate_service_config(c).empty());
+}
+
+TEST(ServiceConfig, UavIdOwnersInYamlNameTheEntry) {
+  ServiceConfigLoad load = parse_service_config_text(R"(
+service:
+  uav_id_owners: [fleet-a]
+)");
+  EXPECT_TRUE(has_field(load.errors, "service.uav_id_owners"));
+  load = parse_service_config_text(R"(
+service:
+  uav_id_owners:
+    fleet-a: [1, 2]
+)");
+  EXPECT_TRUE(has_field(load.errors, "service.uav_id_owners.fleet-a"));
+  load = parse_service_config_text(R"(
+service:
+  uav_id_owners:
+    fleet-a: "1-10"
+    fleet-b: "10"
+)");
+  ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
+  const FieldErrors errors = validate_service_config(load.config);
+  ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+  EXPECT_EQ(errors[0].field, "service.uav_id_owners.fleet-b");
 }
 
 TEST(ServiceConfig, RegistrationBoundsInYaml) {

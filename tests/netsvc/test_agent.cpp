@@ -375,7 +375,8 @@ std::optional<TestAgent::Command> TestAgent::handle(const Event& event) {
   Flight& flight = pilot.flights.back();
   flight.kpis.push_back(kpi);
   // The reward reads neither the entry speed nor the start time: they stay 0 here.
-  pilot.learner->observe(dds::to_core_segment(kpi, {pilot.arm, pilot.speeds_mps[pilot.arm], 0.0, 0.0}));
+  pilot.learner->observe(
+      dds::to_core_segment(kpi, {pilot.arm, pilot.speeds_mps[pilot.arm], 0.0, 0.0}));
   if (kpi.done()) {
     flight.done = true;
     return std::nullopt;

@@ -62,7 +62,7 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
   config.participant.qos_file = args.qos_file;
   config.participant.partition = args.partition;
   config.participant.overrides.udp_only = args.udp_only;
-  config.participant.name = "skylink-agent";
+  config.participant.name = args.identity;
   config.timeout_s = args.timeout_s;
 
   FleetAgent fleet(profile, config);
@@ -138,6 +138,14 @@ void add_agent_options(CLI::App& app, AgentArgs& a) {
   app.add_option("--domain", a.domain, "DDS domain id")->capture_default_str();
   app.add_option("--qos-file", a.qos_file, "Fast DDS QoS profiles XML (default: compiled in)");
   app.add_option("--partition", a.partition, "DDS partition (default: none)");
+  app.add_option("--identity", a.identity,
+                 "Participant name; the identity a service with service.uav_id_owners "
+                 "allocates uav_ids to")
+      ->capture_default_str()
+      ->check([](const std::string& name) {
+        return name.empty() || name.size() > 255 ? "an identity of 1 to 255 characters"
+                                                 : std::string();
+      });
   app.add_flag("--udp-only", a.udp_only, "UDPv4 only, no shared memory (default: both)");
   app.add_option("--out", a.out, "Output folder")->required();
   app.add_option("--timeout-s", a.timeout_s,

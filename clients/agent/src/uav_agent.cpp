@@ -69,17 +69,17 @@ std::optional<std::string> UavAgent::echo_mismatch(const msg::RegistrationStatus
 std::optional<SpeedChoice> UavAgent::on_status(const msg::RegistrationStatus& status) {
   if (is_terminal(state_)) return std::nullopt;
   if (!status.accepted()) {
-    // The status topic is keyed by uav_id, so the service's answer to someone else's
-    // registration for this uav_id (wrong writer, conflicting mission) lands on this
-    // instance too. Once accepted, only an answer about this UAV's own flight (expired,
-    // internal error) ends it; anything else would let another participant stop our UAV.
+    // The host passes only answers to this process's registration, from its service
+    // (fleet_agent_impl.cpp). Once accepted, only an answer about this UAV's own flight
+    // (expired, internal error) ends it; any other rejection (a conflicting re-registration)
+    // leaves the flight as it is.
     const std::uint16_t code = status.reason_code();
-    const bool about_our_flight =
-        code == msg::REASON_EXPIRED || code == msg::REASON_INTERNAL_ERROR;
+    const bool about_our_flight = code == msg::REASON_EXPIRED || code == msg::REASON_INTERNAL_ERROR;
     if (state_ != UavState::waiting && !about_our_flight) {
-      agent_logger()->warn("uav={}: ignoring a rejection (code={} {}) of another registration "
-                           "for this uav_id; this UAV keeps flying",
-                           uav_id_, code, status.reason().to_string());
+      agent_logger()->warn(
+          "uav={}: ignoring a rejection (code={} {}) of a later registration "
+          "for this uav_id; this UAV keeps flying",
+          uav_id_, code, status.reason().to_string());
       return std::nullopt;
     }
     const FailureKind kind =

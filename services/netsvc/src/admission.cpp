@@ -11,6 +11,8 @@ const char* admission_name(Admission admission) {
   switch (admission) {
     case Admission::shutting_down:
       return "shutting_down";
+    case Admission::not_allocated:
+      return "not_allocated";
     case Admission::wrong_writer:
       return "wrong_writer";
     case Admission::answer_again:
@@ -33,6 +35,9 @@ const char* admission_name(Admission admission) {
 
 Admission decide_admission(const AdmissionFacts& facts) {
   if (!facts.accepting) return Admission::shutting_down;
+  if (facts.allocation_applies && facts.allocated_to != facts.identity) {
+    return Admission::not_allocated;
+  }
   const bool exists = facts.existing.has_value();
   const bool live = exists && is_live(*facts.existing);
   if (live && !facts.same_owner) return Admission::wrong_writer;
@@ -58,6 +63,8 @@ std::uint16_t admission_reason_code(Admission admission) {
   switch (admission) {
     case Admission::shutting_down:
       return msg::REASON_SHUTTING_DOWN;
+    case Admission::not_allocated:
+      return msg::REASON_NOT_ALLOCATED;
     case Admission::wrong_writer:
       return msg::REASON_WRONG_WRITER;
     case Admission::invalid_field:
@@ -81,6 +88,13 @@ std::string admission_reason(Admission admission, std::uint32_t uav_id,
   switch (admission) {
     case Admission::shutting_down:
       return "the service is shutting down";
+    case Admission::not_allocated: {
+      const std::string who = facts.identity.empty() ? std::string("an unknown participant")
+                                                     : "'" + facts.identity + "'";
+      return uav + " is allocated to " +
+             (facts.allocated_to ? "'" + *facts.allocated_to + "'" : std::string("no identity")) +
+             ", not to " + who + " (service.uav_id_owners)";
+    }
     case Admission::wrong_writer:
       return uav + " is flown by another participant (" + prefix_text(facts.owner) + ")";
     case Admission::conflicting:

@@ -2,6 +2,8 @@
 // "Registrations"), as a pure function of plain facts, decided once per registration sample.
 // The first rule that applies answers:
 //   shutting_down  the service is stopping
+//   not_allocated  the service allocates uav_ids (uav_id_owners.hpp) and this one is not the
+//                  registering participant's identity's
 //   wrong_writer   the uav_id is live and registered by another participant
 //   answer_again   the same participant asks for the same mission while the UAV is live or done
 //   invalid_field  a field of the registration is bad (check_registration)
@@ -24,6 +26,7 @@ namespace skylink::netsvc {
 
 enum class Admission : std::uint8_t {
   shutting_down,
+  not_allocated,
   wrong_writer,
   answer_again,
   invalid_field,
@@ -36,12 +39,16 @@ enum class Admission : std::uint8_t {
 const char* admission_name(Admission admission);
 
 struct AdmissionFacts {
-  bool accepting = true;             // the service takes new UAVs
-  bool fields_ok = true;             // check_registration found no bad field
-  std::optional<UavState> existing;  // the state of the uav_id's record, if there is one
-  bool same_owner = false;           // the registering participant owns that record
-  bool same_mission = false;         // and asks for the mission it flies (same_mission)
-  std::uint64_t live_count = 0;      // registered + flying UAVs
+  bool accepting = true;  // the service takes new UAVs
+  // The uav_id allocation, when the service has one (service.uav_id_owners).
+  bool allocation_applies = false;
+  std::string identity;                     // the registering participant's; "" = unknown
+  std::optional<std::string> allocated_to;  // the identity the uav_id is allocated to
+  bool fields_ok = true;                    // check_registration found no bad field
+  std::optional<UavState> existing;         // the state of the uav_id's record, if there is one
+  bool same_owner = false;                  // the registering participant owns that record
+  bool same_mission = false;                // and asks for the mission it flies (same_mission)
+  std::uint64_t live_count = 0;             // registered + flying UAVs
   int max_uavs = 0;
   std::uint64_t participant_live_count = 0;  // of them, registered by the same participant
   int max_uavs_per_participant = 0;          // 0: max_uavs

@@ -80,6 +80,9 @@ Admission FleetStore::answer(const RegistrationRequest& request) {
   Record* record = find(stripe, id);
   AdmissionFacts facts;
   facts.accepting = accepting_.load();
+  facts.allocation_applies = request.allocation_applies;
+  facts.identity = request.identity;
+  facts.allocated_to = request.allocated_to;
   facts.fields_ok = request.fields_ok;
   facts.live_count = live_count();
   facts.max_uavs = limits_.max_uavs;

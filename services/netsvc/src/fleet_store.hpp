@@ -72,6 +72,11 @@ struct RegistrationRequest {
   bool fields_ok = true;            // check_registration found no bad field
   std::string field_errors;         // else: the REASON_INVALID_FIELD text
   std::uint64_t path_vertices = 0;  // registration_path_vertices of the registration
+  // The uav_id allocation (AdmissionFacts): whether it applies, the registering participant's
+  // identity, and the identity the uav_id is allocated to.
+  bool allocation_applies = false;
+  std::string identity;
+  std::optional<std::string> allocated_to;
   // Whether the registration asks for this mission (same_mission with the sample).
   std::function<bool(const MissionIdentity&, const Trajectory&)> same_mission;
 };

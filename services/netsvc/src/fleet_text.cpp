@@ -22,6 +22,8 @@ const char* reason_code_name(std::uint16_t code) {
       return "expired";
     case msg::REASON_INTERNAL_ERROR:
       return "internal_error";
+    case msg::REASON_NOT_ALLOCATED:
+      return "not_allocated";
     default:
       return "?";
   }

@@ -204,6 +204,7 @@ struct NetworkService::Impl {
   KpiHold hold{outlet};
 
   std::unique_ptr<WorldCache> worlds;
+  ParticipantDirectory participants;  // names of the remote participants (uav_id allocation)
   std::shared_ptr<const MissionWorld> served_world;  // the scenario's, with the served maps
   std::unique_ptr<dds::Participant> participant;
   std::unique_ptr<FleetWriters> writers;
@@ -267,6 +268,9 @@ void NetworkService::configure() {
     participant_config.partition = service.partition;
     participant_config.overrides.udp_only = service.udp_only;
     participant_config.overrides.fleet_size = kInstanceHeadroom * service.max_uavs;
+    participant_config.on_participant = [&s](const dds::ParticipantEvent& event) {
+      s.participants.update(event);
+    };
     s.participant = std::make_unique<dds::Participant>(participant_config);
     s.writers = std::make_unique<FleetWriters>(*s.participant);
     StoreLimits limits;
@@ -283,7 +287,9 @@ void NetworkService::configure() {
     s.writers->on_new_kpi_participant([&s](const dds::WriterGuid& reader) {
       s.timer.schedule(Clock::now(), [&s, reader] { s.flight->release(reader); });
     });
-    s.desk = std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters, registration);
+    s.desk =
+        std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters, registration,
+                                           UavIdOwners(service.uav_id_owners), &s.participants);
     s.flight = std::make_unique<SegmentFlight>(service, s.store, s.hold, s.kpi_clock, s.latency,
                                                s.changes);
   } catch (...) {

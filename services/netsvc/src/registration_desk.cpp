@@ -29,6 +29,13 @@ void RegistrationDesk::handle(const msg::Registration& sample, const dds::Writer
   request.writer = writer;
   request.fields_ok = check.ok();
   if (!check.ok()) request.field_errors = joined(check.errors);
+  if (!owners_.empty()) {
+    request.allocation_applies = true;
+    request.allocated_to = owners_.owner_of(sample.uav_id());
+    if (participants_ != nullptr) {
+      request.identity = participants_->name_of(writer.guidPrefix).value_or("");
+    }
+  }
   // What the mission holds for its whole flight, counted against the fleet's bound.
   if (check.ok()) {
     request.path_vertices = registration_path_vertices(sample, worlds_.base().network.area_m);

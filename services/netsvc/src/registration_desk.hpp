@@ -8,8 +8,10 @@
 
 #include "counters.hpp"
 #include "fleet_store.hpp"
+#include "participant_directory.hpp"
 #include "skylink/dds/writer_identity.hpp"
 #include "skylink/netsvc/registration_check.hpp"
+#include "skylink/netsvc/uav_id_owners.hpp"
 #include "skylink/registrationPubSubTypes.h"
 #include "world_cache.hpp"
 
@@ -17,9 +19,16 @@ namespace skylink::netsvc {
 
 class RegistrationDesk {
  public:
+  // `owners` empty: no uav_id allocation. `participants` names the registering participants.
   RegistrationDesk(WorldCache& worlds, FleetStore& store, Counters& counters,
-                   RegistrationLimits limits)
-      : worlds_(worlds), store_(store), counters_(counters), limits_(std::move(limits)) {}
+                   RegistrationLimits limits, UavIdOwners owners = {},
+                   const ParticipantDirectory* participants = nullptr)
+      : worlds_(worlds),
+        store_(store),
+        counters_(counters),
+        limits_(std::move(limits)),
+        owners_(std::move(owners)),
+        participants_(participants) {}
 
   void handle(const msg::Registration& sample, const dds::WriterGuid& writer);
 
@@ -28,6 +37,8 @@ class RegistrationDesk {
   FleetStore& store_;
   Counters& counters_;
   RegistrationLimits limits_;
+  UavIdOwners owners_;
+  const ParticipantDirectory* participants_;
 };
 
 }  // namespace skylink::netsvc

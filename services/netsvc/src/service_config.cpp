@@ -35,7 +35,8 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "max_segment_samples",
                                      "altitudes_m",
                                      "max_uavs_per_participant",
-                                     "max_live_path_vertices"};
+                                     "max_live_path_vertices",
+                                     "uav_id_owners"};
 
 std::string field(const std::string& key) {
   return std::string(kSection) + "." + key;
@@ -105,6 +106,31 @@ void read_numbers(const YAML::Node& node, const std::string& key, std::vector<do
   if (ok) out = std::move(values);
 }
 
+// A map identity -> "ranges" (or null / {} for none); an error names the key or the entry.
+void read_owners(const YAML::Node& node, const std::string& key, std::vector<UavIdAllocation>& out,
+                 FieldErrors& errors) {
+  if (node.IsNull()) {
+    out.clear();
+    return;
+  }
+  if (!node.IsMap()) {
+    errors.push_back(
+        {field(key), scalar_text(node), "a map identity: \"uav_ids\", e.g. {fleet-a: \"1-5000\"}"});
+    return;
+  }
+  std::vector<UavIdAllocation> allocations;
+  bool ok = true;
+  for (const auto& entry : node) {
+    UavIdAllocation a;
+    a.identity = entry.first.Scalar();
+    ok = read_scalar(entry.second, key + "." + a.identity, "ids or ranges, e.g. \"1-5000,7000\"",
+                     a.uav_ids, errors) &&
+         ok;
+    allocations.push_back(std::move(a));
+  }
+  if (ok) out = std::move(allocations);
+}
+
 void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
               FieldErrors& errors) {
   if (key == "domain_id") {
@@ -158,6 +184,8 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     read_integer(node, key, 1, kMaxSegmentSamples, c.max_segment_samples, errors);
   } else if (key == "altitudes_m") {
     read_numbers(node, key, c.altitudes_m, errors);
+  } else if (key == "uav_id_owners") {
+    read_owners(node, key, c.uav_id_owners, errors);
   } else if (key == "max_uavs_per_participant") {
     read_integer(node, key, 0, kMaxUavs, c.max_uavs_per_participant, errors);
   } else if (key == "max_live_path_vertices") {
@@ -232,6 +260,7 @@ FieldErrors validate_service_config(const ServiceConfig& c) {
     errors.push_back({field("max_live_path_vertices"), std::to_string(c.max_live_path_vertices),
                       fmt::format("[0, {}] (0 = no bound)", kMaxLivePathVertices)});
   }
+  for (FieldError& e : validate_uav_id_owners(c.uav_id_owners)) errors.push_back(std::move(e));
   if (c.altitudes_m.size() > kMaxAltitudes) {
     errors.push_back({field("altitudes_m"), fmt::format("{} altitudes", c.altitudes_m.size()),
                       fmt::format("at most {} (one radio map each)", kMaxAltitudes)});
@@ -325,6 +354,11 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::EndSeq;
   out << YAML::Key << "max_uavs_per_participant" << YAML::Value << c.max_uavs_per_participant;
   out << YAML::Key << "max_live_path_vertices" << YAML::Value << c.max_live_path_vertices;
+  out << YAML::Key << "uav_id_owners" << YAML::Value << YAML::BeginMap;
+  for (const UavIdAllocation& a : c.uav_id_owners) {
+    out << YAML::Key << a.identity << YAML::Value << YAML::DoubleQuoted << a.uav_ids;
+  }
+  out << YAML::EndMap;
   out << YAML::EndMap << YAML::EndMap;
   return out.c_str();
 }

@@ -21,7 +21,9 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/common/GuidPrefix_t.hpp>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -31,6 +33,14 @@
 
 namespace skylink::dds {
 
+// A remote participant appeared (present) or left (lease expired, or it was deleted), with the
+// name it announces (DomainParticipantQos::name).
+struct ParticipantEvent {
+  eprosima::fastrtps::rtps::GuidPrefix_t prefix;
+  std::string name;
+  bool present = true;
+};
+
 struct ParticipantConfig {
   std::uint32_t domain_id = 0;   // DDS domain; 0..232 with the default port mapping
   std::string qos_file;          // Fast DDS profiles XML; "" = the embedded skylink_qos.xml
@@ -39,6 +49,9 @@ struct ParticipantConfig {
   // different partitions never match, so two fleets (or two tests) can share a domain.
   std::string partition;
   QosOverrides overrides;
+  // Called from a Fast DDS discovery thread for every remote participant that appears or
+  // leaves; must be quick and not call back into this Participant. Empty = not asked.
+  std::function<void(const ParticipantEvent&)> on_participant;
 };
 
 using WriterQosEdit = std::function<void(eprosima::fastdds::dds::DataWriterQos&)>;
@@ -95,7 +108,10 @@ class Participant {
  private:
   void delete_all() noexcept;
 
+  class DiscoveryListener;
+
   ParticipantConfig config_;
+  std::unique_ptr<DiscoveryListener> discovery_listener_;             // outlives participant_
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;  // owned by the factory
   std::array<eprosima::fastdds::dds::Topic*, kAllTopics.size()> topics_{};
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

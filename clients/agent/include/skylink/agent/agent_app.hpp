@@ -30,6 +30,9 @@ struct AgentArgs {
   std::uint32_t domain = 0;
   std::string qos_file;   // "" = the QoS compiled in
   std::string partition;  // "" = the default partition
+  // The participant name the agent announces: the identity the service's uav_id allocation
+  // (service.uav_id_owners) binds uav_ids to.
+  std::string identity = "skylink-agent";
   bool udp_only = false;  // UDPv4 only, no shared memory
   std::string out;
   double timeout_s = 60.0;

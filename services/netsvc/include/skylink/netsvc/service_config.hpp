@@ -10,6 +10,7 @@
 
 #include "skylink/common/field_error.hpp"
 #include "skylink/config/scenario.hpp"
+#include "skylink/netsvc/uav_id_owners.hpp"
 
 namespace skylink::netsvc {
 
@@ -54,6 +55,9 @@ struct ServiceConfig {
   // live missions together (their memory).
   int max_uavs_per_participant = 0;
   std::uint64_t max_live_path_vertices = kDefaultMaxLivePathVertices;
+  // Which identity (participant name) may register which uav_ids; empty = anyone any
+  // (uav_id_owners.hpp).
+  std::vector<UavIdAllocation> uav_id_owners;
 };
 
 // Ranges (also in deploy/config/netsvc.yaml).

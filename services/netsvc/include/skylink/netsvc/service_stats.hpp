@@ -37,7 +37,7 @@ inline constexpr std::size_t kDropReasons = 6;
 const char* drop_reason_name(DropReason reason);
 
 inline constexpr std::size_t kReasonCodes =
-    8;  // RegistrationStatus REASON_OK .. REASON_INTERNAL_ERROR
+    9;  // RegistrationStatus REASON_OK .. REASON_NOT_ALLOCATED
 
 struct ServiceStats {
   std::array<std::uint64_t, kUavStates> uavs{};  // UAVs the service holds now, by state
