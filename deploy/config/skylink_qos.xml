@@ -33,6 +33,23 @@
     <participant profile_name="skylink_participant">
       <rtps>
         <name>skylink</name>
+        <!-- Participant lease 5 s, announced every 1 s (Fast DDS default: 20 s, every 3 s).
+             A killed participant's endpoints are unmatched after the lease: an agent takes a
+             restarted service's acceptance only once the service that accepted its flight
+             is unmatched (docs/dds.md, "Threat model"), and the restarted service expires a
+             UAV that sends no command within service.command_deadline_s (10 s), so the
+             lease must stay well below that deadline. Four lost announcements in a row are
+             tolerated. -->
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>5</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -82,16 +99,20 @@
       </times>
     </data_writer>
 
+    <!-- KEEP_ALL, 4 per UAV, on the reader (the writers keep 1): two writers' registrations
+         of one uav_id are both kept until the service takes them, in the order they came, so
+         a copy written the moment the owner's appears cannot replace the owner's before the
+         service reads it (docs/dds.md, "Threat model"); a writer that floods one uav_id is
+         held back by reliability, not the others. -->
     <data_reader profile_name="skylink_registration_reader">
       <topic>
         <historyQos>
-          <kind>KEEP_LAST</kind>
-          <depth>1</depth>
+          <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
+          <max_samples>40000</max_samples>
           <max_instances>10000</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -335,16 +356,19 @@
          unlimited). Samples per instance stay bounded. KEEP_LAST for commands here: KEEP_ALL
          filled the instances with the other shards' commands and rejected thousands.
          ================================================================================ -->
+    <!-- KEEP_LAST 4 (not the plain reader's KEEP_ALL 4): a shard's KEEP_ALL reader rejected
+         samples, as for commands below. Four registrations of one uav_id still fit before the
+         service takes them. -->
     <data_reader profile_name="skylink_registration_reader_shard">
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>1</depth>
+          <depth>4</depth>
         </historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples>
           <max_instances>0</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>

@@ -38,7 +38,7 @@ struct ExpectedQos {
 
 // The table of docs/dds.md "QoS per topic".
 const ExpectedQos kExpected[] = {
-    {TopicId::registration, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 1, fdds::KEEP_LAST_HISTORY_QOS,
+    {TopicId::registration, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 4, fdds::KEEP_ALL_HISTORY_QOS,
      fdds::SYNCHRONOUS_PUBLISH_MODE, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
     {TopicId::registration_status, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, 4,
@@ -167,7 +167,7 @@ TEST(QosOverridesTest, ShardReadersStayUnboundedUnderTheFleetSize) {
     EXPECT_EQ(r.resource_limits().max_instances, 0);
     EXPECT_EQ(r.resource_limits().max_samples, 0);
     EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
-    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 8 : 1);
+    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 8 : 4);
     EXPECT_EQ(r.durability().kind, id == TopicId::speed_command
                                        ? fdds::VOLATILE_DURABILITY_QOS
                                        : fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
