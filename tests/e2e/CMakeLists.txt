@@ -5,12 +5,12 @@ if(NOT SKYLINK_BUILD_DDS OR NOT TARGET skylink-netsvc OR NOT TARGET skylink-agen
   return()
 endif()
 
-# skylink_add_e2e_test(<name> <script>): e2e_<name>, run as
-# bash <script> <skylink-netsvc> <skylink-agent>.
+# skylink_add_e2e_test(<name> <script> [<arg>...]): e2e_<name>, run as
+# bash <script> <skylink-netsvc> <skylink-agent> [<arg>...].
 function(skylink_add_e2e_test name script)
   add_test(NAME e2e_${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
-                   $<TARGET_FILE:skylink-netsvc> $<TARGET_FILE:skylink-agent>)
+                   $<TARGET_FILE:skylink-netsvc> $<TARGET_FILE:skylink-agent> ${ARGN})
   # RUN_SERIAL: each runs several DDS processes with timeouts; the scripts would stay apart
   # anyway (domain and partition from their pid), but not compete for the cores.
   set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS e2e)
@@ -21,6 +21,18 @@ skylink_add_e2e_test(agent_sigkill agent_sigkill.sh)
 skylink_add_e2e_test(service_restart service_restart.sh)
 # SIGTERM / SIGINT stop the service cleanly; a second signal during the stop ends it at once.
 skylink_add_e2e_test(netsvc_signals netsvc_signals.sh)
+
+# A hostile DDS peer (hostile_peer.cpp), built from the IDL and the public Fast DDS API only,
+# not from skylink_dds: what an attacker on another stack has. Test-only, never installed.
+add_executable(skylink-hostile-peer hostile_peer.cpp)
+target_link_libraries(skylink-hostile-peer PRIVATE skylink_idl fastrtps skylink_warnings)
+set_target_properties(skylink-hostile-peer PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+# Each attack against a fleet of 20 UAVs (hostile_lib.sh): the fleet flies exactly as without
+# it, at most 3x slower, and a UAV registered after it still flies. The peer's path is the
+# scripts' third argument.
+foreach(case front_run_copy front_run_invalid forge_status forge_kpi flood squat)
+  skylink_add_e2e_test(hostile_${case} hostile_${case}.sh $<TARGET_FILE:skylink-hostile-peer>)
+endforeach()
 
 # skylink-stress end to end: a small fleet with a registration ramp and faulty agents (one
 # dies and must expire, one stalls, one lies). Its exit code is the verdict: 0 only if every
