@@ -104,14 +104,19 @@
          a copy written the moment the owner's appears cannot replace the owner's before the
          service reads it (docs/dds.md, "Threat model"); a writer that floods one uav_id is
          held back by reliability, not the others. -->
+    <!-- No instance or sample bound on the service's readers (0 = unlimited; the fleet-size
+         override leaves them so): a participant that keeps 100,000 uav_ids alive would
+         otherwise fill the table, and DDS would refuse a newcomer's registration before the
+         service sees it. The service's own bounds (max_uavs, the per-participant quota) decide
+         who is served; an idle instance costs the reader a few hundred bytes. -->
     <data_reader profile_name="skylink_registration_reader">
       <topic>
         <historyQos>
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>40000</max_samples>
-          <max_instances>10000</max_instances>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
@@ -139,6 +144,10 @@
          RELIABLE + TRANSIENT_LOCAL + KEEP_LAST 1: an agent whose reader matches after the
          service answered still gets the latest answer for its UAV. Low rate: synchronous.
          ================================================================================ -->
+    <!-- Unbounded instances: one per registration (status.idl), so the answers to a flood of
+         rejected registrations (each kept for service.done_linger_s) cannot take the
+         instances a legitimate acceptance needs. The service caps the answers it keeps per
+         participant (docs/dds.md, "Threat model"). -->
     <data_writer profile_name="skylink_registration_status_writer">
       <topic>
         <historyQos>
@@ -146,8 +155,8 @@
           <depth>1</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
-          <max_instances>10000</max_instances>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
@@ -324,14 +333,16 @@
          before the listener runs (a datagram holds many), and with KEEP_LAST a flood of
          foreign commands for a UAV would silently push out its agent's genuine one. With
          KEEP_ALL a full queue rejects the sample and the reliable writer sends it again. -->
+    <!-- Unbounded instances, as the registration reader (above): commands for 100,000
+         invented uav_ids must not fill the table before a newcomer's. -->
     <data_reader profile_name="skylink_speed_command_reader">
       <topic>
         <historyQos>
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>80000</max_samples>
-          <max_instances>10000</max_instances>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
           <allocated_samples>1000</allocated_samples>
         </resourceLimitsQos>

@@ -80,9 +80,12 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     EXPECT_EQ(w.durability().kind, expected.durability);
     EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
     EXPECT_EQ(w.history().depth, expected.writer_depth);
-    EXPECT_EQ(w.resource_limits().max_instances, kFleet);
+    // The status writer has an instance per registration, not per UAV: unbounded (the
+    // service caps what one participant holds), like the service's readers below.
+    const bool status_writer = expected.topic == TopicId::registration_status;
+    EXPECT_EQ(w.resource_limits().max_instances, status_writer ? 0 : kFleet);
     EXPECT_EQ(w.resource_limits().max_samples_per_instance, expected.writer_depth);
-    EXPECT_EQ(w.resource_limits().max_samples, kFleet * expected.writer_depth);
+    EXPECT_EQ(w.resource_limits().max_samples, status_writer ? 0 : kFleet * expected.writer_depth);
     EXPECT_EQ(w.publish_mode().kind, expected.publish_mode);
     EXPECT_EQ(w.endpoint().history_memory_policy, expected.writer_memory);
     // Unregistering an instance disposes it (the service's disposal of a UAV relies on it).
@@ -104,9 +107,10 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     if (expected.reader_history == fdds::KEEP_LAST_HISTORY_QOS) {
       EXPECT_EQ(r.history().depth, expected.reader_depth);
     }
-    EXPECT_EQ(r.resource_limits().max_instances, kFleet);
+    // The service's readers: no instance table a participant could fill.
+    EXPECT_EQ(r.resource_limits().max_instances, agents_writer ? 0 : kFleet);
     EXPECT_EQ(r.resource_limits().max_samples_per_instance, expected.reader_depth);
-    EXPECT_EQ(r.resource_limits().max_samples, kFleet * expected.reader_depth);
+    EXPECT_EQ(r.resource_limits().max_samples, agents_writer ? 0 : kFleet * expected.reader_depth);
     EXPECT_EQ(r.endpoint().history_memory_policy, expected.reader_memory);
   }
 }
@@ -147,10 +151,15 @@ TEST(QosOverridesTest, FleetSizeSetsInstancesAndSamplesOnBothSides) {
   EXPECT_EQ(w.resource_limits().max_instances, 25'000);
   EXPECT_EQ(w.resource_limits().max_samples, 25'000 * 4);  // depth 4 per UAV
   EXPECT_EQ(w.resource_limits().max_samples_per_instance, 4);
-  const auto& r = participant->create_reader(TopicId::speed_command).get_qos();
+  const auto& r = participant->create_reader(TopicId::link_kpi).get_qos();
   EXPECT_EQ(r.resource_limits().max_instances, 25'000);
-  EXPECT_EQ(r.resource_limits().max_samples, 25'000 * 8);  // 8 per UAV
-  EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);  // the rest of the profile is untouched
+  EXPECT_EQ(r.resource_limits().max_samples, 25'000 * 4);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);  // the rest of the profile is untouched
+  // An unbounded profile stays unbounded (the service's command reader).
+  const auto& commands = participant->create_reader(TopicId::speed_command).get_qos();
+  EXPECT_EQ(commands.resource_limits().max_instances, 0);
+  EXPECT_EQ(commands.resource_limits().max_samples_per_instance, 8);
+  EXPECT_EQ(commands.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
 }
 
 // A shard's readers receive every UAV's samples: no instance or sample bound, even under the
@@ -173,10 +182,13 @@ TEST(QosOverridesTest, ShardReadersStayUnboundedUnderTheFleetSize) {
                                        : fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
     EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   }
-  // The plain readers are still sized for the fleet.
-  EXPECT_EQ(participant->create_reader(TopicId::speed_command).get_qos().resource_limits()
-                .max_instances,
+  // The readers of the agents' side are still sized for the fleet; the service's plain
+  // readers are unbounded like a shard's.
+  EXPECT_EQ(participant->create_reader(TopicId::link_kpi).get_qos().resource_limits().max_instances,
             2'000);
+  EXPECT_EQ(
+      participant->create_reader(TopicId::speed_command).get_qos().resource_limits().max_instances,
+      0);
 }
 
 TEST(QosOverridesTest, NonPositiveFleetSizeIsRefused) {

@@ -30,7 +30,7 @@ set_target_properties(skylink-hostile-peer PROPERTIES CXX_STANDARD 17 CXX_STANDA
 # Each attack against a fleet of 20 UAVs (hostile_lib.sh): the fleet flies exactly as without
 # it, at most 3x slower, and a UAV registered after it still flies. The peer's path is the
 # scripts' third argument.
-foreach(case front_run_copy front_run_invalid forge_status forge_kpi flood squat)
+foreach(case front_run_copy front_run_invalid forge_status forge_kpi flood flood_table squat)
   skylink_add_e2e_test(hostile_${case} hostile_${case}.sh $<TARGET_FILE:skylink-hostile-peer>)
 endforeach()
 

@@ -627,11 +627,18 @@ class AnswerListener : public fdds::DataReaderListener {
     answered_changed_.notify_all();
   }
 
-  // Waits until every id of [first_id, last_id] has had an answer, or `end`; the count.
-  std::size_t wait_all_answered(Clock::time_point end) {
+  // Waits until every id of [first_id, last_id] has had an answer, no answer came for
+  // `quiet` (a service may withhold answers), or `end`; the count.
+  std::size_t wait_all_answered(Clock::time_point end, Clock::duration quiet) {
     std::unique_lock lock(mutex_);
     const std::size_t all = static_cast<std::size_t>(last_id_ - first_id_) + 1;
-    answered_changed_.wait_until(lock, end, [&] { return answered_.size() >= all; });
+    std::size_t seen = answered_.size();
+    while (seen < all && Clock::now() < end) {
+      answered_changed_.wait_until(lock, std::min(end, Clock::now() + quiet),
+                                   [&] { return answered_.size() != seen; });
+      if (answered_.size() == seen) break;  // quiet
+      seen = answered_.size();
+    }
     return answered_.size();
   }
 
@@ -808,7 +815,8 @@ void flood(const Options& options, Clock::time_point end, Counters& counters) {
   // Ready once the service has answered every one: the flood is in place before the fleet.
   const std::size_t answered = answers_listener.wait_all_answered(
       std::min(end, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(kMatchTimeout_s))));
+                                       std::chrono::duration<double>(kMatchTimeout_s))),
+      std::chrono::seconds(1));
   say("ready mode=flood participant=" + text_of(peer.prefix()) +
       " answered=" + std::to_string(answered) + " uav_ids=" + std::to_string(options.first_id) +
       "-" + std::to_string(last_id) + " written_in_s=" + std::to_string(took_s) +

@@ -395,6 +395,41 @@ TEST_F(FleetStoreTest, AParticipantQuotaLeavesRoomForOthers) {
   EXPECT_EQ(stats().rejected(msg::REASON_CAPACITY), 1u);
 }
 
+// A participant holds at most max_loose_answers_per_participant answers to rejected
+// registrations: the next are counted and not written, until the linger frees room; others
+// are still answered.
+TEST_F(FleetStoreTest, AParticipantHoldsABoundedNumberOfAnswers) {
+  StoreLimits limits;
+  limits.max_uavs = 4;
+  limits.linger = 5s;
+  limits.max_loose_answers_per_participant = 2;
+  store.set_limits(limits);
+  const auto bad = [&](std::uint32_t id, const dds::WriterGuid& writer) {
+    RegistrationRequest r = request(id, writer);
+    r.fields_ok = false;
+    r.field_errors = "registration.altitude_m: got 1, allowed (22.5, 300]";
+    return store.answer(r);
+  };
+  bad(10, intruder);
+  bad(11, writer_guid(2, 9));  // another writer of the same participant
+  bad(10, intruder);           // the same instance again: no new one
+  EXPECT_EQ(publisher.take().size(), 3u);
+  bad(12, intruder);  // a third instance: withheld
+  EXPECT_TRUE(publisher.take().empty());
+  ServiceStats s = stats();
+  EXPECT_EQ(s.answers_withheld, 1u);
+  EXPECT_EQ(s.rejected(msg::REASON_INVALID_FIELD), 4u);
+  bad(13, owner);  // another participant is still answered
+  EXPECT_EQ(publisher.take().size(), 1u);
+  register_uav(1);  // and admitted
+  clock.advance(5s);
+  store.expire_due(clock.now());
+  publisher.take();
+  bad(12, intruder);  // the linger freed room
+  EXPECT_EQ(publisher.take().size(), 1u);
+  EXPECT_EQ(stats().answers_withheld, 1u);
+}
+
 TEST_F(FleetStoreTest, TheLiveMissionsShareABoundOfPathVertices) {
   StoreLimits limits;
   limits.max_uavs = 4;

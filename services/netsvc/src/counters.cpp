@@ -16,6 +16,7 @@ void Counters::fill(ServiceStats& s) const {
     s.commands_dropped[i] = commands_dropped[i].load(relaxed);
   }
   s.kpis_published = kpis_published.load(relaxed);
+  s.answers_withheld = answers_withheld.load(relaxed);
 }
 
 void ChangeNotifier::notify() {

@@ -11,7 +11,25 @@ constexpr auto kLogWindow = std::chrono::seconds(1);
 
 }  // namespace
 
-FleetLog::FleetLog() : drops_(kLogBurst, kLogWindow), rejections_(kLogBurst, kLogWindow) {}
+FleetLog::FleetLog()
+    : drops_(kLogBurst, kLogWindow),
+      rejections_(kLogBurst, kLogWindow),
+      withheld_(kLogBurst, kLogWindow) {}
+
+void FleetLog::withheld(std::uint32_t uav_id, const std::string& participant, std::uint64_t held,
+                        Clock::time_point now) {
+  const auto decision = withheld_.check(0, now);
+  auto log = logger(kRegistryLog);
+  if (decision.suppressed > 0) {
+    log->warn("answers withheld: {} more not logged", decision.suppressed);
+  }
+  if (decision.log) {
+    log->warn(
+        "uav={}: answer withheld: participant {} holds {} answers to rejected "
+        "registrations, the most it may",
+        uav_id, participant, held);
+  }
+}
 
 bool FleetLog::drop_line_due(DropReason reason, Clock::time_point now) {
   const auto decision = drops_.check(static_cast<std::size_t>(reason), now);
@@ -53,6 +71,8 @@ void FleetLog::suppressed(Clock::time_point now) {
                 reason_code_name(static_cast<std::uint16_t>(code)), rejections[code]);
     }
   }
+  const auto withheld = withheld_.drain(now);
+  if (withheld[0] > 0) log->warn("answers withheld: {} more not logged", withheld[0]);
 }
 
 }  // namespace skylink::netsvc

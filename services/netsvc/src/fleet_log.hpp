@@ -34,6 +34,11 @@ class FleetLog {
   void rejection(std::uint32_t uav_id, std::uint16_t reason_code, const std::string& reason,
                  Clock::time_point now);
 
+  // "uav=..: answer withheld: participant <prefix> holds <n> answers to rejected
+  // registrations (the most it may)"; one kind of line, limited like the others.
+  void withheld(std::uint32_t uav_id, const std::string& participant, std::uint64_t held,
+                Clock::time_point now);
+
   // Logs how many lines the limits held back since the last call.
   void suppressed(Clock::time_point now);
 
@@ -42,6 +47,7 @@ class FleetLog {
 
   RateLimitedLog<kDropReasons> drops_;
   RateLimitedLog<kReasonCodes> rejections_;
+  RateLimitedLog<1> withheld_;
 };
 
 }  // namespace skylink::netsvc

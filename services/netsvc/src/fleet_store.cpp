@@ -111,8 +111,9 @@ Admission FleetStore::answer(const RegistrationRequest& request) {
     Counters::bump(counters_.registrations_answered_again);
     note_activity(stripe, id, *record, now);
     // Another writer of the owner's participant has an instance of its own.
-    if (!dds::same_writer(request.writer, record->owner)) keep_loose(stripe, instance, now);
-    stripe.outbox.emplace_back(accepted_event(instance, *record));
+    if (dds::same_writer(request.writer, record->owner) || keep_loose(stripe, instance, now)) {
+      stripe.outbox.emplace_back(accepted_event(instance, *record));
+    }
     logger(kRegistryLog)->debug("uav={}: identical registration, answered again", id);
   } else {
     reject_locked(stripe, instance, admission_reason_code(admission),
@@ -140,20 +141,47 @@ void FleetStore::reject_locked(Stripe& stripe, const StatusInstance& instance,
   if (reason_code < kReasonCodes) Counters::bump(counters_.rejections[reason_code]);
   const Record* record = find(stripe, uav_id);
   if (record == nullptr || !dds::same_writer(record->owner, writer)) {
-    keep_loose(stripe, instance, now);
+    if (!keep_loose(stripe, instance, now)) return;  // withheld
   }
   stripe.outbox.emplace_back(StatusRejected{uav_id, writer, reason_code, std::move(reason)});
 }
 
-void FleetStore::keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now) {
-  const std::uint64_t generation = stripe.next_generation++;
-  auto [it, inserted] = stripe.loose.try_emplace(instance, generation);
-  if (!inserted) {
+bool FleetStore::keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now) {
+  auto it = stripe.loose.find(instance);
+  if (it == stripe.loose.end()) {
+    {
+      const std::lock_guard lock(participants_mutex_);
+      std::uint64_t& held = loose_by_participant_[instance.second.guidPrefix];
+      if (held >= limits_.max_loose_answers_per_participant) {
+        if (held == 0) loose_by_participant_.erase(instance.second.guidPrefix);
+        Counters::bump(counters_.answers_withheld);
+        log_.withheld(instance.first, prefix_text(instance.second), held, now);
+        return false;
+      }
+      ++held;
+    }
+    it = stripe.loose.emplace(instance, 0).first;
+  } else {
     stripe.loose_by_generation.erase(it->second);
-    it->second = generation;
   }
+  const std::uint64_t generation = stripe.next_generation++;
+  it->second = generation;
   stripe.loose_by_generation.emplace(generation, instance);
   stripe.due.push({now + limits_.linger, instance.first, generation, Due::rejection});
+  return true;
+}
+
+void FleetStore::forget_loose(Stripe& stripe,
+                              std::map<StatusInstance, std::uint64_t>::iterator it) {
+  {
+    const std::lock_guard lock(participants_mutex_);
+    const auto held = loose_by_participant_.find(it->first.second.guidPrefix);
+    if (held != loose_by_participant_.end() && --held->second == 0) {
+      loose_by_participant_.erase(held);
+    }
+  }
+  stripe.loose_by_generation.erase(it->second);
+  stripe.loose.erase(it);
 }
 
 void FleetStore::count_live(const Record& record, int delta) {
@@ -211,8 +239,7 @@ void FleetStore::admit(const RegistrationRequest& request, PreparedMission prepa
   note_activity(stripe, uav_id, record, now);
   // The record's own status instance is no longer loose.
   if (const auto own = stripe.loose.find({uav_id, writer}); own != stripe.loose.end()) {
-    stripe.loose_by_generation.erase(own->second);
-    stripe.loose.erase(own);
+    forget_loose(stripe, own);
   }
   Counters::bump(counters_.registrations_accepted);
   stripe.outbox.emplace_back(accepted_event({uav_id, writer}, record));
@@ -390,8 +417,7 @@ bool FleetStore::handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry
     const auto it = stripe.loose_by_generation.find(entry.generation);
     if (it == stripe.loose_by_generation.end()) return false;  // answered again, or admitted
     const StatusInstance instance = it->second;
-    stripe.loose_by_generation.erase(it);
-    stripe.loose.erase(instance);
+    forget_loose(stripe, stripe.loose.find(instance));
     stripe.outbox.emplace_back(StatusDisposed{instance.first, instance.second});
     return false;
   }
@@ -449,12 +475,12 @@ void FleetStore::dispose_all() {
       --state_counts_[static_cast<std::size_t>(record.state)];
       if (record.busy) --busy_count_;
     }
-    for (const auto& [instance, generation] : stripe.loose) {
+    while (!stripe.loose.empty()) {
+      const StatusInstance instance = stripe.loose.begin()->first;
+      forget_loose(stripe, stripe.loose.begin());
       stripe.outbox.emplace_back(StatusDisposed{instance.first, instance.second});
     }
     stripe.records.clear();
-    stripe.loose.clear();
-    stripe.loose_by_generation.clear();
     stripe.due.clear();
     publish_outbox(stripe, std::move(lock));
   }

@@ -63,6 +63,10 @@ struct StoreLimits {
   // The trajectory vertices of all live missions together (registration_path_vertices):
   // bounds the memory of the live trajectories. 0: no bound.
   std::uint64_t max_live_path_vertices = 0;
+  // Answers to rejected registrations (loose status instances, kept for the linger) one
+  // participant may hold at once; its further rejections are counted, logged and not
+  // written, so a flood of bad registrations cannot grow the status writer without bound.
+  std::uint64_t max_loose_answers_per_participant = 1000;
 };
 
 // A registration in the store's terms, after the field check.
@@ -220,8 +224,10 @@ class FleetStore {
   void reject_locked(Stripe& stripe, const StatusInstance& instance, std::uint16_t reason_code,
                      std::string reason, Clock::time_point now);
   // An answer written to a status instance that is not the uav_id's record's own: it is
-  // disposed after the linger time (a later answer to it moves that on).
-  void keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now);
+  // disposed after the linger time (a later answer to it moves that on). False if its
+  // participant holds max_loose_answers_per_participant already: the answer is not written.
+  bool keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now);
+  void forget_loose(Stripe& stripe, std::map<StatusInstance, std::uint64_t>::iterator it);
   static StatusAccepted accepted_event(const StatusInstance& instance, const Record& record);
   // The live records' share of the limits: +1 / -1 when a record becomes / stops being live.
   void count_live(const Record& record, int delta);
@@ -251,6 +257,7 @@ class FleetStore {
   std::atomic<std::uint64_t> live_path_vertices_{0};
   mutable std::mutex participants_mutex_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::uint64_t> live_by_participant_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, std::uint64_t> loose_by_participant_;
   std::array<Stripe, kStripes> stripes_;
 };
 

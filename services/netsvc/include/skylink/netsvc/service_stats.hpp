@@ -51,6 +51,9 @@ struct ServiceStats {
   std::uint64_t commands_accepted = 0;
   std::array<std::uint64_t, kDropReasons> commands_dropped{};
   std::uint64_t kpis_published = 0;
+  // Rejections not written: the registering participant held its maximum of answers that are
+  // not a UAV's own (StoreLimits::max_loose_answers_per_participant).
+  std::uint64_t answers_withheld = 0;
   std::uint64_t kpis_held = 0;         // now: flown, waiting for a link_kpi reader of the agent
   std::uint64_t missions_done = 0;     // since start
   std::uint64_t missions_expired = 0;  // since start
