@@ -228,9 +228,7 @@ void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& 
     // commands. Until its command reader matches ours, the answer is held.
     if (!service_reader_matched(writer)) {
       if (!slot.held_answer) ++held_answers;
-      slot.held_answer = status;
-      slot.held_answer_writer = writer;
-      slot.held_answer_at_s = written_at_s;
+      slot.held_answer = HeldStatus{status, writer, written_at_s};
       return;
     }
     answer_waiting(slot, status, writer, written_at_s, pending);
@@ -271,9 +269,7 @@ void FleetAgent::Impl::handle_status(Slot& slot, const msg::RegistrationStatus& 
       ++held_restarts;
       ++restarts_held;
     }
-    slot.held_restart = status;
-    slot.held_restart_writer = writer;
-    slot.held_restart_at_s = written_at_s;
+    slot.held_restart = HeldStatus{status, writer, written_at_s};
     notify();
     return;
   }
@@ -307,9 +303,9 @@ void FleetAgent::Impl::flush_held_answers() {
         --held_answers;
         return;
       }
-      if (!service_reader_matched(slot->held_answer_writer)) return;
-      const msg::RegistrationStatus status = *slot->held_answer;
-      answer_waiting(*slot, status, slot->held_answer_writer, slot->held_answer_at_s, pending);
+      if (!service_reader_matched(slot->held_answer->writer)) return;
+      const HeldStatus held = *slot->held_answer;
+      answer_waiting(*slot, held.status, held.writer, held.written_at_s, pending);
     });
   }
 }
@@ -388,10 +384,10 @@ void FleetAgent::Impl::flush_held_restarts() {
           "uav={}: the service that accepted the flight ({}) is gone; taking "
           "the acceptance of {}",
           slot->agent.uav_id(), dds::to_string(slot->status_writer),
-          dds::to_string(slot->held_restart_writer));
+          dds::to_string(slot->held_restart->writer));
       slot->last_heard = Clock::now();
-      const msg::RegistrationStatus status = *slot->held_restart;
-      restart_flight(*slot, status, slot->held_restart_writer, slot->held_restart_at_s, pending);
+      const HeldStatus held = *slot->held_restart;
+      restart_flight(*slot, held.status, held.writer, held.written_at_s, pending);
     });
   }
 }

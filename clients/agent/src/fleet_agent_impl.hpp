@@ -32,6 +32,13 @@ using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 // Now on the clock DDS source timestamps use (the system clock), in seconds.
 double now_source_s();
 
+// A status the host does not act on yet, with who wrote it and when (source clock).
+struct HeldStatus {
+  msg::RegistrationStatus status;
+  dds::WriterGuid writer;
+  double written_at_s = 0.0;
+};
+
 // One UAV: its learner and what the host knows about its exchange with the service.
 struct Slot {
   Slot(std::uint32_t uav_id, std::uint64_t rd_seed, const AgentProfile& profile)
@@ -44,16 +51,12 @@ struct Slot {
   double last_status_at_s = 0.0;  // source time of the status acted on last
   Clock::time_point last_heard{};
   bool accepted_once = false;  // the service took the registration at least once
-  // An acceptance from another service than status_writer's, held until that one's status
-  // writer is gone (a restarted service; or an impostor, while the real one still runs).
-  std::optional<msg::RegistrationStatus> held_restart;
-  dds::WriterGuid held_restart_writer;
-  double held_restart_at_s = 0.0;
   // The first answer, from a participant whose speed_command reader has not matched ours
   // (yet): held until it has (a service), never acted on otherwise.
-  std::optional<msg::RegistrationStatus> held_answer;
-  dds::WriterGuid held_answer_writer;
-  double held_answer_at_s = 0.0;
+  std::optional<HeldStatus> held_answer;
+  // An acceptance from another service than status_writer's, held until that one's status
+  // writer is gone (a restarted service; or an impostor, while the real one still runs).
+  std::optional<HeldStatus> held_restart;
   bool command_deferred = false;
   // The last command written (FleetConfig::on_loop): its segment and when.
   std::uint32_t command_segment = 0;
