@@ -151,14 +151,15 @@ bool FleetStore::keep_loose(Stripe& stripe, const StatusInstance& instance, Cloc
   if (it == stripe.loose.end()) {
     {
       const std::lock_guard lock(participants_mutex_);
-      std::uint64_t& held = loose_by_participant_[instance.second.guidPrefix];
+      const auto& prefix = instance.second.guidPrefix;
+      const auto found = loose_by_participant_.find(prefix);
+      const std::uint64_t held = found == loose_by_participant_.end() ? 0 : found->second;
       if (held >= limits_.max_loose_answers_per_participant) {
-        if (held == 0) loose_by_participant_.erase(instance.second.guidPrefix);
         Counters::bump(counters_.answers_withheld);
         log_.withheld(instance.first, prefix_text(instance.second), held, now);
         return false;
       }
-      ++held;
+      ++loose_by_participant_[prefix];
     }
     it = stripe.loose.emplace(instance, 0).first;
   } else {
