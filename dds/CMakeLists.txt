@@ -15,6 +15,7 @@ add_library(skylink_dds STATIC
   src/qos_profiles.cpp
   src/registration_translation.cpp
   src/return_code.cpp
+  src/security.cpp
   src/status_translation.cpp
   src/uav_id_filter.cpp
   src/writer_identity.cpp
@@ -22,7 +23,7 @@ add_library(skylink_dds STATIC
 target_include_directories(skylink_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(skylink_dds
   PUBLIC skylink_idl skylink_core fastrtps fastcdr spdlog::spdlog
-  PRIVATE skylink_warnings)
+  PRIVATE skylink_warnings OpenSSL::Crypto)
 
 # The gettid cache (tidcache/include/skylink/tidcache/thread_id_cache.hpp): it interposes
 # syscall(2), so it is an object library, in exactly the programs that link it by name and in

@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # DDS
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # DDS Security: the PKI (scripts/make-pki.sh) and the checks of its files at start
+  openssl libssl-dev
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # plots

@@ -1,6 +1,7 @@
 #include "skylink/dds/participant.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -8,6 +9,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 
 #include "skylink/commandTypeObject.h"
@@ -15,6 +17,7 @@
 #include "skylink/dds/return_code.hpp"
 #include "skylink/dds/topic_traits.hpp"
 #include "skylink/dds/uav_id_filter.hpp"
+#include "skylink/dds/writer_identity.hpp"
 #include "skylink/kpiTypeObject.h"
 #include "skylink/registrationTypeObject.h"
 #include "skylink/statusTypeObject.h"
@@ -97,13 +100,32 @@ bool forget(std::vector<T*>& list, const T* entity) {
 
 }  // namespace
 
-// Reports remote participants to ParticipantConfig::on_participant. Discovery callbacks are
-// not statuses: they come with StatusMask::none(), which keeps every entity's statuses away
-// from this listener.
+// Reports remote participants to ParticipantConfig::on_participant, and logs the ones that
+// fail authentication. Discovery callbacks are not statuses: they come with
+// StatusMask::none(), which keeps every entity's statuses away from this listener.
 class Participant::DiscoveryListener final : public fdds::DomainParticipantListener {
  public:
   explicit DiscoveryListener(std::function<void(const ParticipantEvent&)> callback)
       : callback_(std::move(callback)) {}
+
+  void onParticipantAuthentication(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHENTICATION_STATUS;
+    if (info.status == Status::UNAUTHORIZED_PARTICIPANT) {
+      // Fast DDS retries at every announcement of the peer (1 s): one line per peer.
+      const std::lock_guard lock(refused_mutex_);
+      if (refused_.size() < kMaxRefusedLogged && refused_.insert(info.guid.guidPrefix).second) {
+        dds_logger()->warn(
+            "security: refused participant {} ({}): authentication failed (its certificate is "
+            "missing, expired or not from the identity CA; logged once per participant)",
+            to_string(info.guid.guidPrefix), describe_origin(info.guid.guidPrefix));
+      }
+    } else {
+      dds_logger()->debug("security: participant {} authenticated",
+                          to_string(info.guid.guidPrefix));
+    }
+  }
 
   void on_participant_discovery(
       fdds::DomainParticipant*,
@@ -124,20 +146,38 @@ class Participant::DiscoveryListener final : public fdds::DomainParticipantListe
       default:
         return;
     }
-    callback_(event);
+    if (callback_) callback_(event);
   }
 
  private:
+  static constexpr std::size_t kMaxRefusedLogged = 4096;
+
   std::function<void(const ParticipantEvent&)> callback_;
+  std::mutex refused_mutex_;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> refused_;  // logged already
 };
 
 Participant::Participant(const ParticipantConfig& config) : config_(config) {
   load_qos_profiles(config_.qos_file);
   fdds::DomainParticipantQos qos = participant_qos(config_.overrides);
   qos.name(config_.name);
+  if (config_.security.enabled) {
+    // Fast DDS 2.9 cannot authenticate through a Discovery Server: a secured participant's
+    // GUID prefix is derived from its certificate, so the server is not found under its
+    // well-known prefix (secured Discovery Servers came with Fast DDS 2.10).
+    if (const char* servers = std::getenv("ROS_DISCOVERY_SERVER"); servers && *servers) {
+      throw std::runtime_error(
+          std::string("DDS Security with ROS_DISCOVERY_SERVER=") + servers +
+          ": Fast DDS 2.9 cannot authenticate through a Discovery Server; unset it (simple "
+          "discovery) or list the hosts as initial peers in the QoS profile (docs/deploy.md, "
+          "\"Security\")");
+    }
+    security_identity_ = check_security_files(config_.security.files);  // throws SecurityError
+    apply_security(qos, config_.security.files);
+  }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const std::string where = "domain " + std::to_string(config_.domain_id) + ": ";
-  if (config_.on_participant) {
+  if (config_.on_participant || config_.security.enabled) {
     discovery_listener_ = std::make_unique<DiscoveryListener>(config_.on_participant);
   }
   participant_ =

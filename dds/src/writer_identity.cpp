@@ -1,6 +1,7 @@
 #include "skylink/dds/writer_identity.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <iterator>
 #include <sstream>
 
@@ -47,6 +48,29 @@ std::string to_string(const WriterGuid& guid) {
   std::ostringstream out;
   out << guid;
   return out.str();
+}
+
+std::string to_string(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  std::ostringstream out;
+  out << prefix;
+  return out.str();
+}
+
+std::string describe_origin(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  const auto& v = prefix.value;
+  char text[64];
+  if (v[0] & 0x80) {
+    // DDS Security 1.1 9.3.3: a secured participant's prefix starts with bit 1 and a hash of
+    // its certificate's subject name.
+    return "secured: GUID derived from its certificate";
+  }
+  if (v[0] == 0x01 && v[1] == 0x0f) {
+    // Fast DDS 2.x: octets 0-1 vendor id 01.0f, 2-3 a host id.
+    std::snprintf(text, sizeof text, "Fast DDS, unsecured, host id %02x%02x", v[2], v[3]);
+  } else {
+    std::snprintf(text, sizeof text, "vendor %02x.%02x, unsecured", v[0], v[1]);
+  }
+  return text;
 }
 
 }  // namespace skylink::dds

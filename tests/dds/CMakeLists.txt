@@ -21,6 +21,8 @@ skylink_add_test(dds_durability_test durability_test.cpp LIBS skylink_dds_test_s
 skylink_add_test(dds_filter_test content_filter_test.cpp LIBS skylink_dds_test_support)
 skylink_add_test(dds_uav_id_filter_test uav_id_filter_test.cpp LIBS skylink_dds_test_support)
 skylink_add_test(dds_identity_test writer_identity_test.cpp LIBS skylink_dds_test_support)
+# The DDS Security file checks, on PKIs made by scripts/make-pki.sh (SKYLINK_SOURCE_DIR).
+skylink_add_test(dds_security_test security_test.cpp LIBS skylink_dds_test_support)
 skylink_add_test(dds_thread_id_cache_test thread_id_cache_test.cpp LIBS skylink_tid_cache)
 # Two properties of the gettid cache, read with nm: no C++ initialisation guard in it (a
 # guard waits with syscall(SYS_futex) and so would re-enter the interposer), and no syscall

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "skylink/dds/qos_profiles.hpp"
+#include "skylink/dds/security.hpp"
 #include "skylink/dds/topics.hpp"
 
 namespace skylink::dds {
@@ -52,6 +53,10 @@ struct ParticipantConfig {
   // Called from a Fast DDS discovery thread for every remote participant that appears or
   // leaves; must be quick and not call back into this Participant. Empty = not asked.
   std::function<void(const ParticipantEvent&)> on_participant;
+  // DDS Security (security.hpp). Enabled: the files are checked before the participant is
+  // created (SecurityError names every bad file) and the builtin plugins are configured;
+  // every remote participant that fails authentication is logged ("dds" logger, warn).
+  SecurityConfig security;
 };
 
 using WriterQosEdit = std::function<void(eprosima::fastdds::dds::DataWriterQos&)>;
@@ -87,6 +92,8 @@ class Participant {
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   eprosima::fastdds::dds::Topic& topic(TopicId id);
   const ParticipantConfig& config() const { return config_; }
+  // With security enabled: this participant's certificate subject and validity; else empty.
+  const SecurityIdentity& security_identity() const { return security_identity_; }
 
   // A writer / reader on the topic with the topic's profile, the overrides and the edit.
   eprosima::fastdds::dds::DataWriter& create_writer(TopicId id, const WriterOptions& options = {});
@@ -111,6 +118,7 @@ class Participant {
   class DiscoveryListener;
 
   ParticipantConfig config_;
+  SecurityIdentity security_identity_;
   std::unique_ptr<DiscoveryListener> discovery_listener_;             // outlives participant_
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;  // owned by the factory
   std::array<eprosima::fastdds::dds::Topic*, kAllTopics.size()> topics_{};

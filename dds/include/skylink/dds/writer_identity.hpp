@@ -46,4 +46,12 @@ WriterGuid from_octets(const GuidOctets& octets);
 // The GUID as Fast DDS prints it ("<prefix bytes>|<entity id bytes>"), for logs.
 std::string to_string(const WriterGuid& guid);
 
+// A GUID prefix as Fast DDS prints it ("01.0f.a2.7c...."), for logs.
+std::string to_string(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+
+// What a GUID prefix says of its participant, for logs: "secured: GUID derived from its
+// certificate", "Fast DDS, unsecured, host id a27c", or another vendor's id. Without DDS
+// Security the prefix is whatever the peer claims.
+std::string describe_origin(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+
 }  // namespace skylink::dds
