@@ -112,3 +112,27 @@ service:
   # hostile ones (docs/dds.md, "Threat model"). {} = anyone may register any uav_id, first
   # come first served. No flag.
   uav_id_owners: {}
+
+  # DDS Security (OMG DDS Security 1.1 with Fast DDS's builtin plugins: PKI-DH
+  # authentication, permissions access control, AES-GCM-GMAC payload encryption;
+  # docs/dds.md, "Security"). On in every deployment file; off (false, the program's default)
+  # for a localhost run such as the README's main job, which says so when it starts. When
+  # enabled, all six files are checked at start: a missing, unreadable, expired or mismatched
+  # file is refused naming the key and the file, never a service that joins unprotected.
+  # scripts/make-pki.sh makes them (its --out folder copied to /etc/skylink/security); the
+  # service uses the identity netsvc. Flag: --security-dir DIR [--security-identity NAME]
+  # (the files of a make-pki.sh folder; enables security).
+  security:
+    enabled: true
+    # PEM: the CA every participant's certificate chains to.
+    identity_ca: /etc/skylink/security/identity_ca.pem
+    # PEM: this service's identity certificate and its (unencrypted) key.
+    certificate: /etc/skylink/security/netsvc/cert.pem
+    private_key: /etc/skylink/security/netsvc/key.pem
+    # PEM: the CA that signs the governance and every permissions document.
+    permissions_ca: /etc/skylink/security/permissions_ca.pem
+    # S/MIME-signed governance: what is protected, and how (deploy/security/governance.xml).
+    governance: /etc/skylink/security/governance.p7s
+    # S/MIME-signed permissions of the identity netsvc: publish link_kpi and
+    # registration_status, subscribe registration and speed_command.
+    permissions: /etc/skylink/security/netsvc/permissions.p7s

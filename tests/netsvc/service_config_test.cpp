@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -65,7 +67,64 @@ TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
   EXPECT_EQ(c.max_uavs_per_participant, d.max_uavs_per_participant);
   EXPECT_EQ(c.max_live_path_vertices, d.max_live_path_vertices);
   EXPECT_EQ(c.uav_id_owners, d.uav_id_owners);
+  // The one key not at its default: the deployment files turn DDS Security on, with the
+  // files of identity netsvc in /etc/skylink/security.
+  EXPECT_FALSE(d.security.enabled);
+  EXPECT_TRUE(c.security.enabled);
+  const dds::SecurityFiles expected = dds::security_files_in("/etc/skylink/security", "netsvc");
+  EXPECT_EQ(c.security.files.identity_ca, expected.identity_ca);
+  EXPECT_EQ(c.security.files.certificate, expected.certificate);
+  EXPECT_EQ(c.security.files.private_key, expected.private_key);
+  EXPECT_EQ(c.security.files.permissions_ca, expected.permissions_ca);
+  EXPECT_EQ(c.security.files.governance, expected.governance);
+  EXPECT_EQ(c.security.files.permissions, expected.permissions);
+  ServiceConfig unsecured = c;
+  unsecured.security.enabled = false;
+  EXPECT_TRUE(validate_service_config(unsecured).empty());
+}
+
+TEST(ServiceConfig, SecurityFilesAreCheckedWhenEnabled) {
+  ServiceConfig c;
+  c.security.enabled = true;
+  c.security.files = dds::security_files_in("/nonexistent/pki", "netsvc");
+  const FieldErrors errors = validate_service_config(c);
+  for (const char* key : {"identity_ca", "certificate", "private_key", "permissions_ca",
+                          "governance", "permissions"}) {
+    EXPECT_TRUE(has_field(errors, std::string("service.security.") + key)) << key;
+  }
+  c.security.enabled = false;
   EXPECT_TRUE(validate_service_config(c).empty());
+}
+
+TEST(ServiceConfig, ReadsTheSecuritySection) {
+  const ServiceConfigLoad load = parse_service_config_text(R"(
+service:
+  security:
+    enabled: true
+    identity_ca: a.pem
+    certificate: b.pem
+    private_key: c.pem
+    permissions_ca: d.pem
+    governance: e.p7s
+    permissions: f.p7s
+)");
+  ASSERT_TRUE(load.errors.empty()) << format_errors(load.errors);
+  const dds::SecurityConfig& s = load.config.security;
+  EXPECT_TRUE(s.enabled);
+  EXPECT_EQ(s.files.identity_ca, "a.pem");
+  EXPECT_EQ(s.files.certificate, "b.pem");
+  EXPECT_EQ(s.files.private_key, "c.pem");
+  EXPECT_EQ(s.files.permissions_ca, "d.pem");
+  EXPECT_EQ(s.files.governance, "e.p7s");
+  EXPECT_EQ(s.files.permissions, "f.p7s");
+  const ServiceConfigLoad bad = parse_service_config_text(R"(
+service:
+  security:
+    enabled: maybe
+    certificat: b.pem
+)");
+  EXPECT_TRUE(has_field(bad.errors, "service.security.enabled"));
+  EXPECT_TRUE(has_field(bad.errors, "service.security.certificat"));
 }
 
 TEST(ServiceConfig, ReadsEveryKey) {
@@ -351,7 +410,16 @@ CommandLine parse(std::vector<std::string> args) {
 }
 
 TEST(CommandLine, FlagsOverrideTheServiceFile) {
-  const std::string file = std::string(SKYLINK_SOURCE_DIR) + "/deploy/config/netsvc.yaml";
+  // The example file with security off: its certificates are not on this machine.
+  std::ifstream in(std::string(SKYLINK_SOURCE_DIR) + "/deploy/config/netsvc.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto at = yaml.find("    enabled: true");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 17, "    enabled: false");
+  const std::string file = ::testing::TempDir() + "netsvc_unsecured.yaml";
+  std::ofstream(file) << yaml;
   const NetsvcConfig config =
       resolve_config(parse({"--service-config", file, "--domain", "9", "--clock", "realtime",
                             "--time-scale", "0.5", "--max-uavs", "100", "--workers", "1"}));

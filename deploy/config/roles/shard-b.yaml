@@ -4,8 +4,9 @@
 # Only the service section; the scenario (network, link and power models) comes from
 # --config, the same file on every shard. Every key is optional (deploy/config/netsvc.yaml
 # lists them all with their defaults); unknown keys and bad values are refused at start.
-# The Discovery Server address is not here: it is the environment's ROS_DISCOVERY_SERVER
-# (discovery.env).
+# Security is on (the last key), so there is no Discovery Server: Fast DDS 2.9 cannot
+# authenticate through one (discovery.env); the shards and agents find each other by simple
+# discovery, or by initial peers in the QoS profile (qos_file; docs/deploy.md, "Security").
 service:
   # DDS domain; the same on every shard and agent of the fleet. 0-232.
   domain_id: 0
@@ -38,3 +39,15 @@ service:
 
   # Period of the one-line summary in the log, s; 0 = none.
   summary_period_s: 10.0
+
+  # DDS Security: only participants with a certificate of the fleet's identity CA take part,
+  # each only in its role, every payload encrypted (netsvc.yaml documents the keys). The
+  # folder is scripts/make-pki.sh's output, copied to every host.
+  security:
+    enabled: true
+    identity_ca: /etc/skylink/security/identity_ca.pem
+    certificate: /etc/skylink/security/netsvc/cert.pem
+    private_key: /etc/skylink/security/netsvc/key.pem
+    permissions_ca: /etc/skylink/security/permissions_ca.pem
+    governance: /etc/skylink/security/governance.p7s
+    permissions: /etc/skylink/security/netsvc/permissions.p7s

@@ -45,6 +45,12 @@ void add_command_line(CLI::App& app, CommandLine& c) {
                "service.worker_threads: segment workers, 0 = one per core (default 0)");
   add_override(app, "--max-uavs", c.max_uavs,
                "service.max_uavs: live UAVs at most (default 10000)");
+  add_override(app, "--security-dir", c.security_dir,
+               "service.security: enable DDS Security with the files of a scripts/make-pki.sh "
+               "folder (identity: --security-identity)");
+  app.add_option("--security-identity", c.security_identity,
+                 "The identity in the --security-dir folder")
+      ->capture_default_str();
   add_override(app, "--summary-period", c.summary_period_s,
                "service.summary_period_s: summary line period, s; 0 = none (default 5)");
 }
@@ -73,6 +79,10 @@ NetsvcConfig resolve_config(const CommandLine& c) {
   if (c.partition) service.partition = *c.partition;
   if (c.shard_uav_ids) service.shard_uav_ids = *c.shard_uav_ids;
   if (c.udp_only) service.udp_only = true;
+  if (c.security_dir) {
+    service.security.enabled = true;
+    service.security.files = dds::security_files_in(*c.security_dir, c.security_identity);
+  }
   if (c.clock) {
     if (*c.clock == "lockstep") {
       service.clock = ClockMode::lockstep;

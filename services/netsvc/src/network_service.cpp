@@ -63,6 +63,26 @@ class WritersOutlet final : public FleetPublisher {
   FleetWriters* writers = nullptr;  // set by configure() and shutdown(), with no thread running
 };
 
+// With DDS Security the uav_id allocation binds ids to certificate subjects, which a
+// participant's GUID prefix carries (dds::prefix_from_subject). The service's own prefix
+// checks that reading: computed from its own subject, the bits must be its own prefix's.
+void bind_identities_to_certificates(const ServiceConfig& service, dds::Participant& participant,
+                                     ParticipantDirectory& directory) {
+  const std::string& own = participant.security_identity().subject;
+  if (!dds::prefix_from_subject(participant.domain_participant().guid().guidPrefix,
+                                dds::subject_guid_bits(own))) {
+    throw std::runtime_error(
+        "security: the service's GUID prefix does not carry its certificate "
+        "subject " +
+        own + ": cannot tell authenticated identities apart");
+  }
+  std::vector<std::pair<std::string, dds::SubjectGuidBits>> subjects;
+  for (const UavIdAllocation& a : service.uav_id_owners) {
+    subjects.emplace_back(a.identity, dds::subject_guid_bits(a.identity));
+  }
+  directory.identify_by_certificate(std::move(subjects));
+}
+
 }  // namespace
 
 const char* lifecycle_name(Lifecycle state) {
@@ -271,7 +291,11 @@ void NetworkService::configure() {
     participant_config.on_participant = [&s](const dds::ParticipantEvent& event) {
       s.participants.update(event);
     };
+    participant_config.security = service.security;
     s.participant = std::make_unique<dds::Participant>(participant_config);
+    if (service.security.enabled) {
+      bind_identities_to_certificates(service, *s.participant, s.participants);
+    }
     s.writers = std::make_unique<FleetWriters>(*s.participant);
     StoreLimits limits;
     limits.max_uavs = service.max_uavs;
@@ -308,6 +332,16 @@ void NetworkService::configure() {
             service.domain_id, service.partition,
             service.qos_file.empty() ? "embedded" : service.qos_file, clock_name(service.clock),
             effective_worker_threads(service), service.max_uavs);
+  if (service.security.enabled) {
+    const dds::SecurityIdentity& id = s.participant->security_identity();
+    log->info("security: on, identity {} (certificate valid until {}), governance {}", id.subject,
+              dds::utc_text(id.not_after), service.security.files.governance);
+  } else {
+    log->info(
+        "security: off: any participant on domain {} can read and write every Skylink "
+        "topic (service.security, docs/dds.md \"Security\")",
+        service.domain_id);
+  }
   log->debug("effective service configuration:\n{}", service_config_to_yaml(service));
   log->debug("effective scenario:\n{}", scenario_to_yaml(s.config.scenario));
 }

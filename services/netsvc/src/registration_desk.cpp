@@ -33,7 +33,7 @@ void RegistrationDesk::handle(const msg::Registration& sample, const dds::Writer
     request.allocation_applies = true;
     request.allocated_to = owners_.owner_of(sample.uav_id());
     if (participants_ != nullptr) {
-      request.identity = participants_->name_of(writer.guidPrefix).value_or("");
+      request.identity = participants_->identity_of(writer.guidPrefix).value_or("");
     }
   }
   // What the mission holds for its whole flight, counted against the fleet's bound.

@@ -36,7 +36,11 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "altitudes_m",
                                      "max_uavs_per_participant",
                                      "max_live_path_vertices",
-                                     "uav_id_owners"};
+                                     "uav_id_owners",
+                                     "security"};
+const std::vector<std::string> kSecurityKeys{"enabled",     "identity_ca",    "certificate",
+                                             "private_key", "permissions_ca", "governance",
+                                             "permissions"};
 
 std::string field(const std::string& key) {
   return std::string(kSection) + "." + key;
@@ -131,6 +135,43 @@ void read_owners(const YAML::Node& node, const std::string& key, std::vector<Uav
   if (ok) out = std::move(allocations);
 }
 
+std::string* security_path(dds::SecurityFiles& f, const std::string& key) {
+  if (key == "identity_ca") return &f.identity_ca;
+  if (key == "certificate") return &f.certificate;
+  if (key == "private_key") return &f.private_key;
+  if (key == "permissions_ca") return &f.permissions_ca;
+  if (key == "governance") return &f.governance;
+  if (key == "permissions") return &f.permissions;
+  return nullptr;
+}
+
+// The `security:` map: `enabled` and the six file paths; an error names security.<key>.
+void read_security(const YAML::Node& node, dds::SecurityConfig& out, FieldErrors& errors) {
+  if (node.IsNull()) return;
+  if (!node.IsMap()) {
+    errors.push_back({field("security"), scalar_text(node),
+                      "a map with enabled and the six file paths (deploy/config/netsvc.yaml)"});
+    return;
+  }
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    const std::string name = "security." + key;
+    if (key == "enabled") {
+      read_scalar(entry.second, name, "true or false", out.enabled, errors);
+    } else if (std::string* path = security_path(out.files, key)) {
+      if (entry.second.IsNull()) {
+        path->clear();
+      } else {
+        read_scalar(entry.second, name, "a file path", *path, errors);
+      }
+    } else {
+      std::string keys;
+      for (const std::string& k : kSecurityKeys) keys += (keys.empty() ? "" : ", ") + k;
+      errors.push_back({field(name), "(unknown key)", "one of " + keys});
+    }
+  }
+}
+
 void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
               FieldErrors& errors) {
   if (key == "domain_id") {
@@ -186,6 +227,8 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     read_numbers(node, key, c.altitudes_m, errors);
   } else if (key == "uav_id_owners") {
     read_owners(node, key, c.uav_id_owners, errors);
+  } else if (key == "security") {
+    read_security(node, c.security, errors);
   } else if (key == "max_uavs_per_participant") {
     read_integer(node, key, 0, kMaxUavs, c.max_uavs_per_participant, errors);
   } else if (key == "max_live_path_vertices") {
@@ -261,6 +304,28 @@ FieldErrors validate_service_config(const ServiceConfig& c) {
                       fmt::format("[0, {}] (0 = no bound)", kMaxLivePathVertices)});
   }
   for (FieldError& e : validate_uav_id_owners(c.uav_id_owners)) errors.push_back(std::move(e));
+  if (c.security.enabled) {
+    // With security, uav_id_owners identities are certificate subjects (participant_directory).
+    for (const UavIdAllocation& a : c.uav_id_owners) {
+      try {
+        dds::subject_guid_bits(a.identity);
+      } catch (const std::invalid_argument& e) {
+        errors.push_back({field("uav_id_owners." + a.identity), a.identity,
+                          std::string("with security on, a certificate subject in RFC 2253 "
+                                      "such as \"CN=agents-a,O=Skylink\" (") +
+                              e.what() + ")"});
+      }
+    }
+    try {
+      dds::check_security_files(c.security.files);
+    } catch (const dds::SecurityError& e) {
+      for (const dds::SecurityFileError& f : e.errors()) {
+        errors.push_back({field("security." + f.field), f.path.empty() ? "\"\"" : f.path,
+                          dds::security_file_requirement(f.field, c.security.files) +
+                              " (found: " + f.problem + ")"});
+      }
+    }
+  }
   if (c.altitudes_m.size() > kMaxAltitudes) {
     errors.push_back({field("altitudes_m"), fmt::format("{} altitudes", c.altitudes_m.size()),
                       fmt::format("at most {} (one radio map each)", kMaxAltitudes)});
@@ -357,6 +422,16 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::Key << "uav_id_owners" << YAML::Value << YAML::BeginMap;
   for (const UavIdAllocation& a : c.uav_id_owners) {
     out << YAML::Key << a.identity << YAML::Value << YAML::DoubleQuoted << a.uav_ids;
+  }
+  out << YAML::EndMap;
+  const dds::SecurityFiles& f = c.security.files;
+  out << YAML::Key << "security" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << c.security.enabled;
+  for (const auto& [key, path] :
+       {std::pair{"identity_ca", &f.identity_ca}, std::pair{"certificate", &f.certificate},
+        std::pair{"private_key", &f.private_key}, std::pair{"permissions_ca", &f.permissions_ca},
+        std::pair{"governance", &f.governance}, std::pair{"permissions", &f.permissions}}) {
+    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *path;
   }
   out << YAML::EndMap;
   out << YAML::EndMap << YAML::EndMap;

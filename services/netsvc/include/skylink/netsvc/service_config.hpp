@@ -10,6 +10,7 @@
 
 #include "skylink/common/field_error.hpp"
 #include "skylink/config/scenario.hpp"
+#include "skylink/dds/security.hpp"
 #include "skylink/netsvc/uav_id_owners.hpp"
 
 namespace skylink::netsvc {
@@ -58,6 +59,9 @@ struct ServiceConfig {
   // Which identity (participant name) may register which uav_ids; empty = anyone any
   // (uav_id_owners.hpp).
   std::vector<UavIdAllocation> uav_id_owners;
+  // DDS Security (service.security.*): off by default, a localhost run; on in every file
+  // under deploy/. Enabled: the six files are checked when the configuration is validated.
+  dds::SecurityConfig security;
 };
 
 // Ranges (also in deploy/config/netsvc.yaml).
