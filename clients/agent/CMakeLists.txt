@@ -12,6 +12,7 @@ add_library(skylink_agent STATIC
   src/fleet_report.cpp
   src/fleet_report_plot.cpp
   src/progress_line.cpp
+  src/security_args.cpp
   src/uav_agent.cpp
   src/uav_filter.cpp
   src/uav_ids.cpp)

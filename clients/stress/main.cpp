@@ -59,6 +59,9 @@ void add_options(CLI::App& app, skylink::stress::StressOptions& o, std::int64_t&
       ->capture_default_str();
   app.add_flag("--udp-only", o.udp_only,
                "UDPv4 only, no shared memory, for the service(s) and the agents (default: both)");
+  app.add_option("--security-dir", o.security_dir,
+                 "DDS Security on, with this scripts/make-pki.sh folder: identity netsvc for "
+                 "the service(s), stress for the agent processes (default: off)");
   app.add_option("--worker", o.worker_index, "(internal) run agent process N")->group("");
   app.add_option("--t0-ns", t0_ns, "(internal) the run's start, steady clock")->group("");
 }

@@ -52,6 +52,7 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
   } catch (const InputError& e) {
     errors.insert(errors.end(), e.errors().begin(), e.errors().end());
   }
+  const ResolvedSecurity security = resolve_security(args.security, errors);
   if (!errors.empty()) throw InputError(std::move(errors));
 
   const AgentProfile profile = make_agent_profile(scenario, policy);
@@ -63,8 +64,10 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
   config.participant.partition = args.partition;
   config.participant.overrides.udp_only = args.udp_only;
   config.participant.name = args.identity;
+  config.participant.security = security.config;
   config.timeout_s = args.timeout_s;
 
+  agent_logger()->info("{}", security_summary(security, config.participant.domain_id));
   FleetAgent fleet(profile, config);
   if (on_fleet) on_fleet(&fleet);
   struct Release {  // on_fleet(nullptr) on every way out
@@ -147,6 +150,7 @@ void add_agent_options(CLI::App& app, AgentArgs& a) {
                                                  : std::string();
       });
   app.add_flag("--udp-only", a.udp_only, "UDPv4 only, no shared memory (default: both)");
+  add_security_options(app, a.security, "agents-fleet");
   app.add_option("--out", a.out, "Output folder")->required();
   app.add_option("--timeout-s", a.timeout_s,
                  "Give a UAV up after this long without a word from the service")

@@ -50,6 +50,7 @@ std::vector<std::string> service_argv(const StressOptions& o, const std::string&
   if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
   if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
   if (o.service_workers > 0) a.insert(a.end(), {"--workers", std::to_string(o.service_workers)});
+  if (!o.security_dir.empty()) a.insert(a.end(), {"--security-dir", o.security_dir});
   return a;
 }
 
@@ -85,6 +86,7 @@ std::vector<std::string> worker_argv(const StressOptions& o, const std::string& 
   if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
   if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
   if (o.udp_only) a.emplace_back("--udp-only");
+  if (!o.security_dir.empty()) a.insert(a.end(), {"--security-dir", o.security_dir});
   return a;
 }
 

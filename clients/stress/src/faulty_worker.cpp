@@ -54,6 +54,7 @@ class FaultyFleet final : public fdds::DataReaderListener {
     pc.domain_id = o.domain;
     pc.qos_file = o.qos_file;
     pc.overrides.udp_only = o.udp_only;
+    pc.security = stress_agent_security(o);
     pc.name = "skylink-stress-faulty";
     participant_ = std::make_unique<dds::Participant>(pc);
     // Writers first: a listener may answer as soon as a reader exists.

@@ -70,6 +70,7 @@ int run_healthy_worker(const StressOptions& o, std::chrono::steady_clock::time_p
   config.participant.domain_id = o.domain;
   config.participant.qos_file = o.qos_file;
   config.participant.overrides.udp_only = o.udp_only;  // as skylink-agent's --udp-only
+  config.participant.security = stress_agent_security(o);
   config.participant.name = fmt::format("skylink-stress-agents-{}", o.worker_index);
   config.registration_ramp_s = o.ramp_s;
   // Longer than any honest wait: a UAV that times out lost a KPI (or its registration).

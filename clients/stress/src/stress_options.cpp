@@ -54,7 +54,28 @@ FieldErrors validate_stress_options(const StressOptions& o) {
   const FleetSplit split = split_fleet(o);
   check(e, o.uavs < 1 || split.healthy >= o.procs, "--procs", std::to_string(o.procs),
         fmt::format("at most the {} healthy UAVs", split.healthy));
+  if (!o.security_dir.empty()) {
+    for (const char* identity : {kStressServiceIdentity, kStressAgentIdentity}) {
+      try {
+        dds::check_security_files(dds::security_files_in(o.security_dir, identity));
+      } catch (const dds::SecurityError& error) {
+        for (const dds::SecurityFileError& f : error.errors()) {
+          e.push_back({fmt::format("--security-dir ({} {})", identity, f.field), f.path,
+                       fmt::format("a scripts/make-pki.sh folder with identity {} (found: {})",
+                                   identity, f.problem)});
+        }
+      }
+    }
+  }
   return e;
+}
+
+dds::SecurityConfig stress_agent_security(const StressOptions& o) {
+  dds::SecurityConfig security;
+  if (o.security_dir.empty()) return security;
+  security.enabled = true;
+  security.files = dds::security_files_in(o.security_dir, kStressAgentIdentity);
+  return security;
 }
 
 FleetSplit split_fleet(const StressOptions& o) {

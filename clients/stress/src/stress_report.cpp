@@ -281,6 +281,7 @@ bool write_report_files(const StressReport& r, const std::string& out, bool plot
                   {"first_uav_id", o.first_uav_id},
                   {"shards", o.shards},
                   {"udp_only", o.udp_only},
+                  {"security", !o.security_dir.empty()},
                   {"domain", r.domain}};
   j["healthy"] = to_json(r.healthy);
   j["faulty"] = to_json(r.faulty);

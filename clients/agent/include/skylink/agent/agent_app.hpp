@@ -10,6 +10,7 @@
 
 #include "skylink/agent/agent_profile.hpp"
 #include "skylink/agent/fleet_agent.hpp"
+#include "skylink/agent/security_args.hpp"
 
 namespace skylink::agent {
 
@@ -34,6 +35,7 @@ struct AgentArgs {
   // (service.uav_id_owners) binds uav_ids to.
   std::string identity = "skylink-agent";
   bool udp_only = false;  // UDPv4 only, no shared memory
+  SecurityArgs security;  // DDS Security; off unless a folder or a file is given
   std::string out;
   double timeout_s = 60.0;
   bool progress = false;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "skylink/common/field_error.hpp"
+#include "skylink/dds/security.hpp"
 
 namespace skylink::stress {
 
@@ -31,9 +32,19 @@ struct StressOptions {
   std::uint32_t first_uav_id = 1;
   std::uint32_t shards = 1;  // skylink-netsvc processes, each serving a contiguous id range
   bool udp_only = false;     // UDPv4 only, no shared memory: the service(s) and the agents
+  // DDS Security: a scripts/make-pki.sh folder; the service(s) use its identity netsvc, the
+  // agent processes its identity stress. "" = security off.
+  std::string security_dir;
   // Internal: set by the coordinator for an agent process.
   int worker_index = -1;  // 0..procs-1 healthy, procs = the faulty process
 };
+
+// The identities of --security-dir that the service(s) and the agent processes use.
+inline constexpr const char* kStressServiceIdentity = "netsvc";
+inline constexpr const char* kStressAgentIdentity = "stress";
+
+// The agent processes' DDS Security: off, or identity stress of --security-dir.
+dds::SecurityConfig stress_agent_security(const StressOptions& o);
 
 inline constexpr std::uint32_t kMaxUavs = 100'000;
 inline constexpr std::uint32_t kMaxProcs = 64;
