@@ -6,6 +6,7 @@
 #                                           [--discovery IP:PORT] [--udp-only] [-- netsvc args]
 #   skylink-launch.sh [--dry-run] agents    --uavs 1-500 [--discovery IP:PORT] [--udp-only]
 #                                           -- --out DIR [agent args]
+#   shard and agents also take [--security-dir DIR [--security-identity NAME]]
 #
 # The launcher execs the program (same pid), so SIGTERM and SIGINT from systemd, a container
 # runtime or a shell reach it directly. --discovery sets ROS_DISCOVERY_SERVER, which makes
@@ -18,6 +19,8 @@
 #   --uavs SKYLINK_UAVS                      --discovery SKYLINK_DISCOVERY
 #   --udp-only SKYLINK_UDP_ONLY (true/1)     extra args SKYLINK_NETSVC_ARGS, SKYLINK_AGENT_ARGS
 #                                            (split at whitespace, before the ones after --)
+#   --security-dir SKYLINK_SECURITY_DIR      --security-identity SKYLINK_SECURITY_IDENTITY
+#                                            (default netsvc for a shard, agents-fleet for agents)
 #
 # Programs: $SKYLINK_NETSVC_BIN / $SKYLINK_AGENT_BIN / $SKYLINK_DISCOVERY_SERVER_BIN (a full
 # path), else for Skylink's own $SKYLINK_BIN/<name>, else <name> on PATH, else (Skylink's
@@ -44,6 +47,12 @@ roles:
 
   --discovery IP:PORT   sets ROS_DISCOVERY_SERVER (several servers: "ip1:p1;ip2:p2")
   --udp-only            UDPv4 only, no shared memory (hosts that share no /dev/shm)
+  --security-dir DIR    shard, agents: DDS Security with this scripts/make-pki.sh folder
+  --security-identity NAME
+                        the identity in DIR (default: netsvc for a shard, agents-fleet for
+                        agents). A shard's service config may enable security itself instead.
+                        Fast DDS 2.9 cannot authenticate through a Discovery Server: with
+                        security, --discovery is refused (docs/deploy.md, "Security")
   --dry-run             print what would be started, start nothing
   -- ARGS               passed on to the program (skylink-netsvc --help, skylink-agent --help)
 EOF
@@ -157,6 +166,8 @@ shard=${SKYLINK_SHARD:-}
 service_config=${SKYLINK_SERVICE_CONFIG:-}
 uavs=${SKYLINK_UAVS:-}
 discovery=${SKYLINK_DISCOVERY:-}
+security_dir=${SKYLINK_SECURITY_DIR:-}
+security_identity=${SKYLINK_SECURITY_IDENTITY:-}
 udp_only=0
 is_true "${SKYLINK_UDP_ONLY:-}" && udp_only=1
 extra=()
@@ -171,6 +182,10 @@ while (($# > 0)); do
   agents:--uavs) need_value "$1" $# && uavs=$2 && shift ;;
   shard:--discovery | agents:--discovery) need_value "$1" $# && discovery=$2 && shift ;;
   shard:--udp-only | agents:--udp-only) udp_only=1 ;;
+  shard:--security-dir | agents:--security-dir) need_value "$1" $# && security_dir=$2 && shift ;;
+  shard:--security-identity | agents:--security-identity)
+    need_value "$1" $# && security_identity=$2 && shift
+    ;;
   *:--)
     shift
     extra=("$@")
@@ -184,6 +199,26 @@ while (($# > 0)); do
   esac
   shift
 done
+
+# DDS Security: the programs check the files themselves and refuse bad ones (exit 2).
+if [[ -n $security_identity && -z $security_dir ]]; then
+  die_usage "--security-identity needs --security-dir (SKYLINK_SECURITY_DIR)"
+fi
+if [[ -n $security_dir ]]; then
+  [[ -d $security_dir ]] ||
+    die_usage "--security-dir: got '$security_dir', allowed a folder made by scripts/make-pki.sh"
+  # Fast DDS 2.9 gives a secured participant a GUID prefix derived from its certificate, so a
+  # Discovery Server is not found under its well-known prefix, and it cannot relay secured
+  # discovery (secured Discovery Servers came with Fast DDS 2.10).
+  [[ -z $discovery ]] ||
+    die_usage "--discovery with --security-dir: Fast DDS 2.9 cannot authenticate through a" \
+      "Discovery Server; leave SKYLINK_DISCOVERY empty (simple discovery) or list the hosts" \
+      "as initial peers in the QoS profile (docs/deploy.md, \"Security\")"
+  security_args=(--security-dir "$security_dir")
+  [[ -n $security_identity ]] && security_args+=(--security-identity "$security_identity")
+else
+  security_args=()
+fi
 
 # The server itself is no client: the variable is for the shards and agents only.
 if [[ $role != discovery && -n $discovery ]]; then
@@ -210,7 +245,7 @@ shard)
   [[ -n $service_config ]] && args+=(--service-config "$service_config")
   [[ -n $shard ]] && args+=(--shard "$shard")
   ((udp_only)) && args+=(--udp-only)
-  args+=("${env_args[@]}" "${extra[@]}")
+  args+=("${security_args[@]}" "${env_args[@]}" "${extra[@]}")
   if [[ -z $shard ]]; then
     # Only a file: it must name the shard's ids, else this instance would serve every
     # uav_id and overlap the other shards. The program itself reads the file.
@@ -229,7 +264,7 @@ agents)
   read -r -a env_args <<<"${SKYLINK_AGENT_ARGS:-}"
   args=(--uavs "$uavs")
   ((udp_only)) && args+=(--udp-only)
-  args+=("${env_args[@]}" "${extra[@]}")
+  args+=("${security_args[@]}" "${env_args[@]}" "${extra[@]}")
   # skylink-agent needs --out, the folder of its UAVs' results; there is no good default (a
   # service's working folder may not be writable, and two processes must not share one), so
   # the launcher names what is missing instead of starting a program that refuses to run.
