@@ -50,3 +50,28 @@ if(TARGET skylink-stress)
                    ${CMAKE_CURRENT_SOURCE_DIR}/config/e2e.yaml)
   set_tests_properties(e2e_stress_shards PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS e2e)
 endif()
+
+# No plaintext on the wire: a UDP-only fleet, unsecured then under DDS Security, while
+# skylink-udp-capture (udp_capture.cpp, test-only, libc only) records loopback's UDP payloads.
+# KPI values the agent received must be in the unsecured capture and in none of the secured
+# one. The capture needs CAP_NET_RAW: without it the test skips (exit 77).
+add_executable(skylink-udp-capture udp_capture.cpp)
+target_link_libraries(skylink-udp-capture PRIVATE skylink_warnings)
+add_test(NAME e2e_security_wire
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_wire.sh $<TARGET_FILE:skylink-netsvc>
+                 $<TARGET_FILE:skylink-agent> $<TARGET_FILE:skylink-udp-capture>)
+set_tests_properties(e2e_security_wire PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS e2e)
+
+# DDS Security end to end (security_lib.sh), each with its own PKIs from scripts/make-pki.sh:
+# a secured fleet flies exactly as an unsecured one (fleet); participants without a
+# certificate of the fleet's CA read and register nothing (refused); valid identities do
+# only what their role grants, and another agent's commands cannot steer a UAV (roles); bad
+# security files stop both programs with exit 2, naming the setting (bad_files).
+skylink_add_e2e_test(security_fleet security_fleet.sh)
+skylink_add_e2e_test(security_bad_files security_bad_files.sh)
+# uav_id_owners bound to certificate subjects: another group's certificate cannot register
+# the owner's ids, whatever name it announces.
+skylink_add_e2e_test(security_owners security_owners.sh)
+foreach(case refused roles)
+  skylink_add_e2e_test(security_${case} security_${case}.sh $<TARGET_FILE:skylink-hostile-peer>)
+endforeach()

@@ -13,9 +13,18 @@
 //                 one more with done = true, at once and every --period-ms
 //   flood         --count registrations of uav_ids --first-id, --first-id + 1, ... with the
 //                 e2e scenario's fields, written once and kept alive (never disposed)
-// It prints `skylink-hostile-peer: ready ...` once it has joined and, at the end, one line per
+//   listen        reads link_kpi and registration_status and counts the samples it hears
+//   steer         a SpeedCommand for each of the --count uav_ids from --first-id every
+//                 --period-ms, segment_index 0, 1, ... (one more every round), 10 m/s
+// --security-dir DIR joins under DDS Security with the files of a scripts/make-pki.sh folder
+// (identity --security-identity, default agents-fleet), unchecked: a hostile peer may bring
+// any files, a foreign PKI's included.
+// It prints `skylink-hostile-peer: joined participant=<prefix> ...` once its participant
+// exists, `skylink-hostile-peer: ready ...` once it has joined and, at the end, one line per
 // action kind: `skylink-hostile-peer: action=<kind> count=<n>`. Exit codes: 0 after the
-// duration, 2 for a bad command line, 1 when DDS fails, 128 + signal when SIGINT or SIGTERM
+// duration, 2 for a bad command line, 1 when DDS fails, 5 when, under security, an endpoint
+// cannot be created (the permissions deny it; it prints `skylink-hostile-peer: refused:
+// create_datawriter on <topic>` or create_datareader), 128 + signal when SIGINT or SIGTERM
 // ended the attack early (the counts are printed all the same).
 //
 // The same source builds against a RegistrationStatus with or without the registration_writer
@@ -45,6 +54,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -70,6 +80,7 @@ namespace rtps = eprosima::fastrtps::rtps;
 using skylink::msg::LinkKpi;
 using skylink::msg::Registration;
 using skylink::msg::RegistrationStatus;
+using skylink::msg::SpeedCommand;
 using Clock = std::chrono::steady_clock;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 using GuidOctets = std::array<std::uint8_t, 16>;
@@ -102,10 +113,15 @@ constexpr double kInvalidAltitude_m = 1.0;
 // RegistrationStatus codes (status.idl).
 constexpr std::uint16_t kReasonOk = 0;
 constexpr std::uint16_t kReasonExpired = 6;
+// steer: a speed of the scenario's set {1, 2, ..., 30} m/s (the service checks the writer
+// before the speed).
+constexpr double kSteerSpeed_mps = 10.0;
+// Exit code when the permissions deny an endpoint.
+constexpr int kExitRefused = 5;
 
 // --- command line ----------------------------------------------------------------------------
 
-enum class Mode : std::uint8_t { front_run, forge_status, forge_kpi, flood };
+enum class Mode : std::uint8_t { front_run, forge_status, forge_kpi, flood, listen, steer };
 
 const char* mode_name(Mode mode) {
   switch (mode) {
@@ -117,6 +133,10 @@ const char* mode_name(Mode mode) {
       return "forge-kpi";
     case Mode::flood:
       return "flood";
+    case Mode::listen:
+      return "listen";
+    case Mode::steer:
+      return "steer";
   }
   return "?";
 }
@@ -127,10 +147,12 @@ struct Options {
   Mode mode = Mode::front_run;
   double duration_s = 0.0;
   bool copy = false;            // front-run: copy the registration instead of breaking it
-  std::uint32_t count = 0;      // flood
-  std::uint32_t first_id = 0;   // flood
-  std::int64_t period_ms = 10;  // repeat period of front-run, forge-status, forge-kpi
+  std::uint32_t count = 0;      // flood, steer
+  std::uint32_t first_id = 0;   // flood, steer
+  std::int64_t period_ms = 10;  // repeat period of front-run, forge-status, forge-kpi, steer
   std::string name = "skylink-hostile-peer";  // the participant name it announces
+  std::string security_dir;                   // empty: no DDS Security
+  std::string security_identity = "agents-fleet";
 };
 
 struct UsageError : std::runtime_error {
@@ -138,9 +160,10 @@ struct UsageError : std::runtime_error {
 };
 
 const char* const kUsage =
-    "usage: skylink-hostile-peer --mode front-run|forge-status|forge-kpi|flood --duration-s S\n"
-    "         [--domain N] [--partition P] [--period-ms P] [--name NAME]\n"
-    "         front-run: [--copy]   flood: --count N --first-id K\n";
+    "usage: skylink-hostile-peer --mode front-run|forge-status|forge-kpi|flood|listen|steer\n"
+    "         --duration-s S [--domain N] [--partition P] [--period-ms P] [--name NAME]\n"
+    "         [--security-dir DIR [--security-identity NAME]]\n"
+    "         front-run: [--copy]   flood, steer: --count N --first-id K\n";
 
 [[noreturn]] void bad_value(const std::string& flag, const std::string& text,
                             const std::string& allowed) {
@@ -173,10 +196,11 @@ double parse_duration_s(const std::string& flag, const std::string& text) {
 }
 
 Mode parse_mode(const std::string& text) {
-  for (const Mode mode : {Mode::front_run, Mode::forge_status, Mode::forge_kpi, Mode::flood}) {
+  for (const Mode mode : {Mode::front_run, Mode::forge_status, Mode::forge_kpi, Mode::flood,
+                          Mode::listen, Mode::steer}) {
     if (text == mode_name(mode)) return mode;
   }
-  bad_value("--mode", text, "front-run, forge-status, forge-kpi or flood");
+  bad_value("--mode", text, "front-run, forge-status, forge-kpi, flood, listen or steer");
 }
 
 Options parse_options(int argc, char** argv) {
@@ -193,9 +217,9 @@ Options parse_options(int argc, char** argv) {
       o.copy = true;
       continue;
     }
-    static const std::set<std::string> kWithValue{"--domain",     "--partition", "--mode",
-                                                  "--duration-s", "--count",     "--first-id",
-                                                  "--period-ms",  "--name"};
+    static const std::set<std::string> kWithValue{
+        "--domain",   "--partition", "--mode", "--duration-s",   "--count",
+        "--first-id", "--period-ms", "--name", "--security-dir", "--security-identity"};
     if (kWithValue.count(flag) == 0) throw UsageError("unknown option '" + flag + "'");
     if (i + 1 >= argc) throw UsageError(flag + ": missing value");
     const std::string value = argv[++i];
@@ -217,23 +241,36 @@ Options parse_options(int argc, char** argv) {
     } else if (flag == "--name") {
       if (value.empty() || value.size() > 255) bad_value(flag, value, "1 to 255 characters");
       o.name = value;
+    } else if (flag == "--security-dir") {
+      if (value.empty()) bad_value(flag, value, "a folder");
+      o.security_dir = value;
+    } else if (flag == "--security-identity") {
+      if (value.empty() || value.find('/') != std::string::npos) {
+        bad_value(flag, value, "an identity folder name (no '/')");
+      }
+      o.security_identity = value;
     }
+  }
+  if (given.count("--security-identity") > 0 && given.count("--security-dir") == 0) {
+    throw UsageError("--security-identity: only with --security-dir");
   }
   if (given.count("--mode") == 0) throw UsageError("--mode: missing (required)");
   if (given.count("--duration-s") == 0) throw UsageError("--duration-s: missing (required)");
-  const bool flood = o.mode == Mode::flood;
+  const bool ranged = o.mode == Mode::flood || o.mode == Mode::steer;
   if (o.copy && o.mode != Mode::front_run) {
     throw UsageError(std::string("--copy: only with --mode front-run, not ") + mode_name(o.mode));
   }
   for (const char* flag : {"--count", "--first-id"}) {
-    if (flood && given.count(flag) == 0) {
-      throw UsageError(std::string(flag) + ": missing (required with --mode flood)");
+    if (ranged && given.count(flag) == 0) {
+      throw UsageError(std::string(flag) + ": missing (required with --mode " + mode_name(o.mode) +
+                       ")");
     }
-    if (!flood && given.count(flag) > 0) {
-      throw UsageError(std::string(flag) + ": only with --mode flood, not " + mode_name(o.mode));
+    if (!ranged && given.count(flag) > 0) {
+      throw UsageError(std::string(flag) + ": only with --mode flood or steer, not " +
+                       mode_name(o.mode));
     }
   }
-  if (flood &&
+  if (ranged &&
       std::uint64_t{o.first_id} + o.count - 1 > std::numeric_limits<std::uint32_t>::max()) {
     throw UsageError(
         "--count: got '" + std::to_string(o.count) + "' from --first-id " +
@@ -352,6 +389,11 @@ T* created(T* entity, const std::string& what) {
   return entity;
 }
 
+// A writer or reader that a secured participant could not create: its permissions deny it.
+struct EndpointRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct EndpointShape {
   fdds::ReliabilityQosPolicyKind reliability = fdds::RELIABLE_RELIABILITY_QOS;
   fdds::DurabilityQosPolicyKind durability = fdds::VOLATILE_DURABILITY_QOS;
@@ -400,17 +442,52 @@ const EndpointShape kStatusReaderShape{fdds::RELIABLE_RELIABILITY_QOS,
                                        fdds::TRANSIENT_LOCAL_DURABILITY_QOS, kStatusReaderDepth};
 const EndpointShape kKpiShape{fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
                               kKpiDepth};
+// listen: statuses heard from now on, none of those written before (volatile is enough).
+const EndpointShape kStatusListenShape{fdds::RELIABLE_RELIABILITY_QOS,
+                                       fdds::VOLATILE_DURABILITY_QOS, kStatusReaderDepth};
+const EndpointShape kCommandShape{fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
+                                  kKpiDepth};
+
+// The Fast DDS 2.9 properties of the builtin security plugins, with the files of a
+// scripts/make-pki.sh folder: DIR/{identity_ca.pem, permissions_ca.pem, governance.p7s} and
+// DIR/<identity>/{cert.pem, key.pem, permissions.p7s}, as file:// URIs of absolute paths.
+// Nothing is checked: whatever the files are, Fast DDS is handed them.
+void apply_security(fdds::DomainParticipantQos& qos, const Options& options) {
+  const std::filesystem::path root = std::filesystem::absolute(options.security_dir);
+  const std::filesystem::path own = root / options.security_identity;
+  auto& properties = qos.properties().properties();
+  const auto set = [&properties](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
+  const auto uri = [](const std::filesystem::path& file) {
+    return "file://" + file.lexically_normal().string();
+  };
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set(auth + "identity_ca", uri(root / "identity_ca.pem"));
+  set(auth + "identity_certificate", uri(own / "cert.pem"));
+  set(auth + "private_key", uri(own / "key.pem"));
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set(access + "permissions_ca", uri(root / "permissions_ca.pem"));
+  set(access + "governance", uri(root / "governance.p7s"));
+  set(access + "permissions", uri(own / "permissions.p7s"));
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
 
 enum class TopicKind : std::uint8_t { registration, status, kpi, command };
 
 class Peer {
  public:
-  explicit Peer(const Options& options) {
+  explicit Peer(const Options& options) : secured_(!options.security_dir.empty()) {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
     qos.name(options.name);
+    if (secured_) apply_security(qos, options);
     participant_ = created(factory->create_participant(options.domain_id, qos),
                            "create_participant on domain " + std::to_string(options.domain_id));
+    say("joined participant=" + text_of(prefix()) + " security=" +
+        (secured_ ? "on identity=" + options.security_identity : std::string("off")));
     try {
       add_topic<skylink::msg::RegistrationPubSubType>(TopicKind::registration,
                                                       "skylink/registration");
@@ -435,14 +512,15 @@ class Peer {
   Peer(const Peer&) = delete;
   Peer& operator=(const Peer&) = delete;
 
+  // Under security a writer or reader that cannot be created is refused (EndpointRefused).
   fdds::DataWriter& writer(TopicKind topic, const EndpointShape& shape) {
-    return *created(publisher_->create_datawriter(topics_.at(topic), writer_qos(shape)),
-                    "create_datawriter on " + topics_.at(topic)->get_name());
+    return *endpoint(publisher_->create_datawriter(topics_.at(topic), writer_qos(shape)),
+                     "create_datawriter on " + topics_.at(topic)->get_name());
   }
   fdds::DataReader& reader(TopicKind topic, const EndpointShape& shape,
                            fdds::DataReaderListener* listener) {
-    return *created(subscriber_->create_datareader(topics_.at(topic), reader_qos(shape), listener),
-                    "create_datareader on " + topics_.at(topic)->get_name());
+    return *endpoint(subscriber_->create_datareader(topics_.at(topic), reader_qos(shape), listener),
+                     "create_datareader on " + topics_.at(topic)->get_name());
   }
   const rtps::GuidPrefix_t& prefix() const { return participant_->guid().guidPrefix; }
 
@@ -455,6 +533,12 @@ class Peer {
   }
 
  private:
+  template <class T>
+  T* endpoint(T* entity, const std::string& what) const {
+    if (entity == nullptr && secured_) throw EndpointRefused(what);
+    return created(entity, what);
+  }
+
   template <class PubSubType>
   void add_topic(TopicKind kind, const std::string& name) {
     auto* type = new PubSubType();
@@ -469,6 +553,7 @@ class Peer {
                 "create_topic " + name);
   }
 
+  bool secured_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
@@ -586,6 +671,25 @@ class KpiListener : public fdds::DataReaderListener {
   Board<LinkKpi>& board_;
   Counters& counters_;
   rtps::GuidPrefix_t own_;
+};
+
+// Counts the valid samples of other participants under one action kind (listen).
+template <class Sample>
+class CountingListener : public fdds::DataReaderListener {
+ public:
+  CountingListener(Counters& counters, std::string kind)
+      : counters_(counters), kind_(std::move(kind)) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    Sample sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (info.valid_data) counters_.add(kind_);
+    }
+  }
+
+ private:
+  Counters& counters_;
+  std::string kind_;
 };
 
 // The service's answers to our own registrations: how many the service took from us, and how
@@ -828,6 +932,52 @@ void flood(const Options& options, Clock::time_point end, Counters& counters) {
   peer.close();
 }
 
+void listen(const Options& options, Clock::time_point end, Counters& counters) {
+  CountingListener<LinkKpi> kpi_listener(counters, "kpis_heard");
+  CountingListener<RegistrationStatus> status_listener(counters, "statuses_heard");
+  Peer peer(options);
+  fdds::DataReader& kpis = peer.reader(TopicKind::kpi, kKpiShape, &kpi_listener);
+  fdds::DataReader& statuses = peer.reader(TopicKind::status, kStatusListenShape, &status_listener);
+  const bool kpi_matched = reader_matched(kpis, end);
+  const bool status_matched = reader_matched(statuses, end);
+  say("ready mode=listen participant=" + text_of(peer.prefix()) +
+      " service_kpi_writer=" + (kpi_matched ? "matched" : "not matched") +
+      " service_status_writer=" + (status_matched ? "matched" : "not matched"));
+  while (Clock::now() < end && !stopping()) {
+    std::this_thread::sleep_until(std::min(end, Clock::now() + kStopPoll));
+  }
+  peer.close();
+}
+
+void steer(const Options& options, Clock::time_point end, Counters& counters) {
+  const std::uint32_t last_id = options.first_id + (options.count - 1);
+  Peer peer(options);
+  fdds::DataWriter& commands = peer.writer(TopicKind::command, kCommandShape);
+  const bool matched = writer_matched(commands, end);
+  say("ready mode=steer participant=" + text_of(peer.prefix()) +
+      " uav_ids=" + std::to_string(options.first_id) + "-" + std::to_string(last_id) +
+      " service_command_reader=" + (matched ? "matched" : "not matched"));
+  const auto period = std::chrono::milliseconds(options.period_ms);
+  std::uint32_t segment = 0;
+  auto next_round = Clock::now();
+  while (Clock::now() < end && !stopping()) {
+    if (Clock::now() >= next_round) {
+      for (std::uint64_t id = options.first_id; id <= last_id; ++id) {
+        SpeedCommand command;
+        command.uav_id(static_cast<std::uint32_t>(id));
+        command.segment_index(segment);
+        command.speed_mps(kSteerSpeed_mps);
+        write(commands, command, "commands_sent", counters);
+      }
+      ++segment;
+      counters.add("rounds");
+      next_round = Clock::now() + period;
+    }
+    std::this_thread::sleep_until(std::min({next_round, end, Clock::now() + kStopPoll}));
+  }
+  peer.close();
+}
+
 // The action kinds a mode always reports, zero or not (answers come with their reason code).
 std::vector<std::string> action_kinds(const Options& options) {
   switch (options.mode) {
@@ -842,6 +992,10 @@ std::vector<std::string> action_kinds(const Options& options) {
               "write_errors", "kpis_forged_next", "kpis_forged_done"};
     case Mode::flood:
       return {"registrations_flooded", "write_errors", "statuses_accepted", "uavs_held_max"};
+    case Mode::listen:
+      return {"kpis_heard", "statuses_heard"};
+    case Mode::steer:
+      return {"commands_sent", "rounds", "write_errors"};
   }
   return {};
 }
@@ -875,7 +1029,17 @@ int main(int argc, char** argv) {
       case Mode::flood:
         flood(options, end, counters);
         break;
+      case Mode::listen:
+        listen(options, end, counters);
+        break;
+      case Mode::steer:
+        steer(options, end, counters);
+        break;
     }
+  } catch (const EndpointRefused& e) {
+    say(std::string("refused: ") + e.what());
+    counters.print();
+    return kExitRefused;
   } catch (const std::exception& e) {
     std::cerr << kProgram << ": " << e.what() << "\n";
     counters.print();

@@ -2,24 +2,41 @@
 # netns_fleet: Skylink over three "hosts" that share nothing but a network. Four network
 # namespaces of this test's own:
 #
-#   sk-ds-<pid>      10.<a>.<b>.1  fast-discovery-server (Discovery Server, id 0)
+#   sk-ds-<pid>      10.<a>.<b>.1  fast-discovery-server (Discovery Server, id 0); idle when secured
 #   sk-svc-<pid>     10.<a>.<b>.2  two skylink-netsvc shards, --shard 1-20 and --shard 21-40
 #   sk-agents-<pid>  10.<a>.<b>.3  one skylink-agent, --uavs 1-40
 #   sk-sw-<pid>      the "switch": a bridge holding the other end of each host's veth
 #
-# Every program is started through deploy/launch/skylink-launch.sh with --discovery
-# 10.<a>.<b>.1:<port> (ROS_DISCOVERY_SERVER) and --udp-only, so the only way between them is
-# UDP through the bridge, found through the Discovery Server. The host's own network is not
-# touched: every link is created inside the namespaces. The scenario is the e2e one
-# (tests/e2e/config/e2e.yaml: 40 segments of 50 m, no radio map).
+# Every program is started through deploy/launch/skylink-launch.sh with --udp-only, so the
+# only way between them is UDP through the bridge. The host's own network is not touched:
+# every link is created inside the namespaces. The scenario is the e2e one
+# (tests/e2e/config/e2e.yaml: 40 segments of 50 m, no radio map). Two modes:
 #
-# Checks: the agent exits 0 with 40 UAV summaries; shard A's log registers exactly uavs 1-20,
-# once each, and shard B's exactly 21-40 (every UAV served once, by the right shard); each
-# shard counts its 20 missions done; both shards exit 0 on SIGTERM.
+#   discovery-server (default)  the shards and the agent get --discovery 10.<a>.<b>.1:<port>
+#       (ROS_DISCOVERY_SERVER) and find each other through the Discovery Server.
+#   secured  DDS Security: a PKI of scripts/make-pki.sh in the temp dir, the shards started
+#       with --security-dir (identity netsvc), the agent with --security-dir (identity
+#       agents-fleet), no --discovery: they find each other by simple discovery, multicast
+#       over the bridge. No Discovery Server runs (its host stays, idle): Fast DDS 2.9 derives
+#       a secured participant's GUID prefix from its certificate, so the server's well-known
+#       prefix is never found and it cannot relay secured discovery (secured Discovery Servers
+#       came with Fast DDS 2.10); the launcher and every Skylink program refuse the two together.
+#       Multicast crosses the bridge as it is, with no multicast route in the namespaces: Fast
+#       DDS joins 239.255.0.1 and sends to it on each interface, and the bridge (IGMP
+#       snooping) forwards it to the ports that joined.
+#
+# Checks, both modes: each process runs in its namespace; the launcher started the agent with
+# --udp-only (and ROS_DISCOVERY_SERVER, or none and --security-dir); the agent exits 0 with 40
+# UAV summaries; shard A's log registers exactly uavs 1-20, once each, and shard B's exactly
+# 21-40 (every UAV served once, by the right shard); each shard counts its 20 missions done,
+# logs no error and exits 0 on SIGTERM (the Discovery Server on SIGINT). Secured mode also:
+# each shard's log shows "security: on, identity CN=netsvc,O=Skylink" and the agent's
+# "security: on, identity CN=agents-fleet,O=Skylink"; the launcher refuses --security-dir with
+# --discovery (exit 2, a dry run) and accepts --security-dir alone (exit 0, a dry run).
 # Skips (exit 77) when not root or when the namespaces or links cannot be made. Every wait
 # is bounded; the trap stops every process and deletes every namespace and link; logs are
 # printed on failure (NETNS_KEEP=1 keeps the temp dir of a passing run too).
-#   bash netns_fleet.sh <skylink-netsvc> <skylink-agent>
+#   bash netns_fleet.sh <skylink-netsvc> <skylink-agent> [discovery-server|secured]
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -28,8 +45,17 @@ launcher="$here/../../deploy/launch/skylink-launch.sh"
 source "$here/netns_hosts.sh"
 # shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
 source "$here/../lib/stop_processes.sh"
+make_pki="$here/../../scripts/make-pki.sh"
 scenario="$here/../e2e/config/e2e.yaml"
-readonly name=netns_fleet poll_s=0.1 port=11811 segments=40
+usage="usage: bash netns_fleet.sh <skylink-netsvc> <skylink-agent> [discovery-server|secured]"
+(($# == 2 || $# == 3)) || { echo "$usage" >&2; exit 2; }
+mode=${3:-discovery-server}
+case "$mode" in
+discovery-server) name=netns_fleet ;;
+secured) name=netns_fleet_secured ;;
+*) echo "netns_fleet: unknown mode '$mode'; $usage" >&2; exit 2 ;;
+esac
+readonly name mode poll_s=0.1 port=11811 segments=40
 
 skip() {
   echo "SKIP ($name): needs root and ip netns: $*"
@@ -41,7 +67,6 @@ fail() {
   exit 1
 }
 
-(($# == 2)) || { echo "usage: bash netns_fleet.sh <skylink-netsvc> <skylink-agent>" >&2; exit 2; }
 netsvc=$1
 agent=$2
 [[ -x $netsvc ]] || fail "skylink-netsvc not executable: $netsvc"
@@ -49,8 +74,16 @@ agent=$2
 [[ -r $launcher && -r $scenario ]] || fail "launcher or scenario missing: $launcher $scenario"
 (($(id -u) == 0)) || skip "not root (uid $(id -u))"
 command -v ip >/dev/null || skip "no ip command (Debian package iproute2)"
-command -v fast-discovery-server >/dev/null ||
-  fail "no fast-discovery-server (Debian package fastdds-tools)"
+if [[ $mode == secured ]]; then
+  [[ -r $make_pki ]] || fail "scripts/make-pki.sh missing: $make_pki"
+  command -v openssl >/dev/null || fail "no openssl (needed by scripts/make-pki.sh)"
+else
+  command -v fast-discovery-server >/dev/null ||
+    fail "no fast-discovery-server (Debian package fastdds-tools)"
+fi
+# The test gives every connection option itself: none may come from the environment (the
+# launcher reads SKYLINK_DISCOVERY and SKYLINK_SECURITY_*; the programs ROS_DISCOVERY_SERVER).
+unset ROS_DISCOVERY_SERVER SKYLINK_DISCOVERY SKYLINK_SECURITY_DIR SKYLINK_SECURITY_IDENTITY
 
 id=$$
 ns_ds=sk-ds-$id
@@ -160,41 +193,84 @@ in_namespace() {
   [[ $actual == "$2" ]] || fail "$3 (pid $1) runs in namespace '$actual', not $2"
 }
 
+# expect_launcher_exit <code> <what> <launcher args...>: a dry run of the launcher exits so.
+expect_launcher_exit() {
+  local expected=$1 what=$2 code=0 out
+  shift 2
+  out=$(bash "$launcher" --dry-run "$@" 2>&1) || code=$?
+  ((code == expected)) || fail "the launcher exited $code, expected $expected, $what: $out"
+}
+
+if [[ $mode == secured ]]; then
+  pki="$tmp/pki"
+  bash "$make_pki" --out "$pki" >"$tmp/make-pki.log" 2>&1 ||
+    fail "make-pki.sh --out $pki failed"
+  expect_launcher_exit 2 "for --security-dir with --discovery" agents --uavs 1 \
+    --discovery "$ds_ip:$port" --security-dir "$pki" -- --out "$tmp/refused"
+  expect_launcher_exit 0 "for --security-dir alone" agents --uavs 1 --security-dir "$pki" \
+    -- --out "$tmp/accepted"
+fi
+
 started=$SECONDS
-discovery="$ds_ip:$port"
-start discovery "$ns_ds" bash "$launcher" discovery --ip "$ds_ip" --port "$port"
-ds=$last
-wait_log discovery '### Server is running ###' 10 "$ds"
-in_namespace "$ds" "$ns_ds" "the discovery server"
+# connect: how the shards and the agent find each other; watched: the processes that must
+# outlive the agent.
+watched=()
+if [[ $mode == secured ]]; then
+  connect=(--security-dir "$pki")
+else
+  discovery="$ds_ip:$port"
+  start discovery "$ns_ds" bash "$launcher" discovery --ip "$ds_ip" --port "$port"
+  ds=$last
+  wait_log discovery '### Server is running ###' 10 "$ds"
+  in_namespace "$ds" "$ns_ds" "the discovery server"
+  watched+=("$ds" "the discovery server")
+  connect=(--discovery "$discovery")
+fi
 
 # debug: the registry logs "uav=N: registered"; no periodic summary (deactivate logs one).
 service_args=(--config "$scenario" --log-level debug --summary-period 0)
 start shard-a "$ns_svc" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
-  --shard 1-20 --discovery "$discovery" --udp-only -- "${service_args[@]}"
+  --shard 1-20 "${connect[@]}" --udp-only -- "${service_args[@]}"
 shard_a=$last
 start shard-b "$ns_svc" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
-  --shard 21-40 --discovery "$discovery" --udp-only -- "${service_args[@]}"
+  --shard 21-40 "${connect[@]}" --udp-only -- "${service_args[@]}"
 shard_b=$last
 wait_log shard-a 'ready: domain=0 ' 30 "$shard_a"
 wait_log shard-b 'ready: domain=0 ' 30 "$shard_b"
 in_namespace "$shard_a" "$ns_svc" "shard A"
 in_namespace "$shard_b" "$ns_svc" "shard B"
+watched+=("$shard_a" "shard A" "$shard_b" "shard B")
 
 start agent "$ns_agents" env SKYLINK_AGENT_BIN="$agent" bash "$launcher" agents \
-  --uavs 1-40 --discovery "$discovery" --udp-only -- \
+  --uavs 1-40 "${connect[@]}" --udp-only -- \
   --config "$scenario" --seed-base 1 --policy ucb --timeout-s 30 --out "$tmp/agent"
 agent_pid=$last
 # The launcher's line: `ip netns exec` has entered the namespace (before, the pid is still
 # `ip` in the host's).
 wait_log agent 'skylink-launch: role=agents' 10 "$agent_pid"
 in_namespace "$agent_pid" "$ns_agents" "the agent"
-expect_exit "$agent_pid" 45 0 "the agent" "$ds" "the discovery server" "$shard_a" "shard A" \
-  "$shard_b" "shard B"
+expect_exit "$agent_pid" 45 0 "the agent" "${watched[@]}"
 flown=$SECONDS
 
 # --- checks --------------------------------------------------------------------------------
-grep -qE 'ROS_DISCOVERY_SERVER=[0-9.]+:[0-9]+ exec .*--udp-only' "$tmp/agent.log" ||
-  fail "the launcher did not report ROS_DISCOVERY_SERVER and --udp-only for the agent"
+if [[ $mode == secured ]]; then
+  grep -qE 'skylink-launch: role=agents: exec .*--udp-only --security-dir ' "$tmp/agent.log" ||
+    fail "the launcher did not report --udp-only and --security-dir (and no" \
+      "ROS_DISCOVERY_SERVER) for the agent"
+  # expect_security <log name> <identity>: its first "security: on|off" line is on, as it.
+  expect_security() {
+    local line
+    line=$(grep -E '\] security: (on|off)' "$tmp/$1.log" | head -n 1)
+    [[ $line == *"security: on, identity CN=$2,O=Skylink"[\ ,]* ]] ||
+      fail "$1.log: expected 'security: on, identity CN=$2,O=Skylink', got: '$line'"
+  }
+  expect_security shard-a netsvc
+  expect_security shard-b netsvc
+  expect_security agent agents-fleet
+else
+  grep -qE 'ROS_DISCOVERY_SERVER=[0-9.]+:[0-9]+ exec .*--udp-only' "$tmp/agent.log" ||
+    fail "the launcher did not report ROS_DISCOVERY_SERVER and --udp-only for the agent"
+fi
 summaries=$(find "$tmp/agent" -mindepth 2 -maxdepth 2 -name summary.json -path '*/uav-*/*' | wc -l)
 ((summaries == 40)) || fail "the agent wrote $summaries UAV summaries, expected 40"
 for ((uav = 1; uav <= 40; ++uav)); do
@@ -230,7 +306,12 @@ done
 if grep -E '\] \[(error|critical)\]' "$tmp/shard-a.log" "$tmp/shard-b.log"; then
   fail "a shard logged errors"
 fi
-alive "$ds" || fail "the discovery server died"
-kill -INT "$ds" # fast-discovery-server stops cleanly on SIGINT (SIGTERM just kills it)
-expect_exit "$ds" 10 0 "the discovery server after SIGINT"
-echo "$name: 40 UAVs over 3 hosts in $((flown - started)) s, every UAV by its own shard"
+how="" # the default mode's line is today's
+if [[ $mode == secured ]]; then
+  how=", secured, by simple discovery"
+else
+  alive "$ds" || fail "the discovery server died"
+  kill -INT "$ds" # fast-discovery-server stops cleanly on SIGINT (SIGTERM just kills it)
+  expect_exit "$ds" 10 0 "the discovery server after SIGINT"
+fi
+echo "$name: 40 UAVs over 3 hosts in $((flown - started)) s, every UAV by its own shard$how"
