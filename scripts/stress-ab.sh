@@ -36,35 +36,4 @@ for r in $(seq 1 "$reps"); do
       echo "$name-$side-$r: skylink-stress exited with $? (see $dir.txt)"
   done
 done
-python3 - "$out" "$name" "$reps" <<'PY'
-import json, statistics, sys
-out, name, reps = sys.argv[1], sys.argv[2], int(sys.argv[3])
-cols = [("segments", lambda j: j["kpis"]["segments"]),
-        ("lost", lambda j: j["kpis"]["lost"]),
-        ("seg/s", lambda j: j["throughput"]["segments_per_s"]),
-        ("p50 ms", lambda j: j["loop_ms"]["p50"]),
-        ("p99 ms", lambda j: j["loop_ms"]["p99"]),
-        ("svc us/seg", lambda j: j["service"]["cpu_us_per_segment"]),
-        ("agents us/seg", lambda j: j["agents"]["cpu_us_per_segment"]),
-        ("svc peak MiB", lambda j: j["service"]["end"]["peak_rss_kib"] / 1024)]
-print("| run | " + " | ".join(c for c, _ in cols) + " | verdict |")
-print("|---" * (len(cols) + 2) + "|")
-medians = {}
-for side in "ab":
-    rows = []
-    for r in range(1, reps + 1):
-        try:
-            j = json.load(open(f"{out}/{name}-{side}-{r}/stress.json"))
-        except OSError:
-            continue
-        rows.append(j)
-        print(f"| {name}-{side}-{r} | " + " | ".join(f"{f(j):.4g}" for _, f in cols) +
-              f" | {'PASS' if not j['problems'] else 'FAIL'} |")
-    if rows:
-        medians[side] = [statistics.median(f(j) for j in rows) for _, f in cols]
-        print(f"| **{name}-{side} median** | " + " | ".join(f"{m:.4g}" for m in medians[side]) +
-              " | |")
-if len(medians) == 2:
-    ratio = [b / a if a else float("nan") for a, b in zip(medians["a"], medians["b"])]
-    print(f"| **{name} b / a** | " + " | ".join(f"{x:.3f}" for x in ratio) + " | |")
-PY
+python3 scripts/stress_table.py "$out" "$name" "$reps" a b
