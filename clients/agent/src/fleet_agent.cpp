@@ -35,9 +35,26 @@ void FleetAgent::start() {
       t0 + std::chrono::duration_cast<Clock::duration>(
                std::chrono::duration<double>(std::max(m.config.timeout_s, 0.0)));
   {
+    // Said every kServiceWaitReport while it lasts: with DDS Security a service is matched
+    // only after the authentication handshake, which can take seconds when many processes
+    // start at once (docs/performance.md, "DDS Security").
+    constexpr auto kServiceWaitReport = std::chrono::seconds(5);
     std::unique_lock lock(m.wake_mutex);
-    m.wake.wait_until(lock, service_deadline,
-                      [&] { return m.stop_requested || m.service_present(); });
+    for (auto report = t0 + kServiceWaitReport;; report += kServiceWaitReport) {
+      const auto until = std::min(report, service_deadline);
+      if (m.wake.wait_until(lock, until, [&] { return m.stop_requested || m.service_present(); })) {
+        break;
+      }
+      if (until == service_deadline) {
+        agent_logger()->warn("uavs={}: no service matched within {:g} s; registering anyway",
+                             format_uav_ids(m.config.uav_ids), m.config.timeout_s);
+        break;
+      }
+      agent_logger()->info("uavs={}: no service matched yet after {:.0f} s (waiting up to {:g} s)",
+                           format_uav_ids(m.config.uav_ids),
+                           std::chrono::duration<double>(Clock::now() - t0).count(),
+                           m.config.timeout_s);
+    }
   }
   const auto ramp = std::chrono::duration<double>(std::max(m.config.registration_ramp_s, 0.0));
   for (std::size_t k = 0; k < m.slots.size(); ++k) {
