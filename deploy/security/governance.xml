@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Skylink governance (OMG DDS Security 1.1, 9.4.1.2): every participant authenticated,
-     every Skylink topic access-controlled and (profiles encrypt and strict) its payload
-     encrypted; make-pki.sh fills in the protection kinds of its --profile. scripts/make-pki.sh signs this file with the permissions CA (S/MIME) into
-     governance.p7s; Fast DDS reads only the signed copy. docs/dds.md, "Security", says what
-     each setting protects against. -->
+     every Skylink topic access-controlled and (profiles encrypt, strict and fast) its
+     payload encrypted. scripts/make-pki.sh fills in the protection kinds of its --profile
+     and signs the result with the permissions CA (S/MIME) into governance.p7s; Fast DDS
+     reads only the signed copy. docs/dds.md, "Security", says what each setting protects
+     against. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
@@ -20,8 +21,9 @@
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <!-- Liveliness messages are encrypted: nobody can keep a dead writer alive. -->
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <!-- Every RTPS message carries a message authentication code: a forged or replayed
-           datagram (heartbeat, acknack, gap, data) is dropped. -->
+      <!-- Every RTPS message carries message authentication codes: a forged or replayed
+           datagram (heartbeat, acknack, gap, data) is dropped. SIGN in make-pki.sh's
+           profiles encrypt, strict and sign; NONE in fast. -->
       <rtps_protection_kind>@RTPS_PROTECTION@</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
