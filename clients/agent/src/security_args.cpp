@@ -1,33 +1,29 @@
 #include "skylink/agent/security_args.hpp"
 
-#include <utility>
+#include <algorithm>
+#include <iterator>
 
 namespace skylink::agent {
 
 namespace {
 
-// The option of each SecurityFiles field, in the order of dds::SecurityFiles.
-struct FileOption {
-  const char* field;
-  const char* flag;
-  std::string dds::SecurityFiles::*member;
-  const char* help;
-};
+// The option of a file: its field name with dashes, e.g. identity_ca -> --identity-ca.
+std::string flag_of(const dds::SecurityFileField& field) {
+  std::string flag = std::string("--") + field.name;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
 
-constexpr FileOption kFileOptions[] = {
-    {"identity_ca", "--identity-ca", &dds::SecurityFiles::identity_ca,
-     "DDS Security: the identity CA certificate (PEM)"},
-    {"certificate", "--certificate", &dds::SecurityFiles::certificate,
-     "DDS Security: this participant's identity certificate (PEM)"},
-    {"private_key", "--private-key", &dds::SecurityFiles::private_key,
-     "DDS Security: the certificate's private key (PEM)"},
-    {"permissions_ca", "--permissions-ca", &dds::SecurityFiles::permissions_ca,
-     "DDS Security: the permissions CA certificate (PEM)"},
-    {"governance", "--governance", &dds::SecurityFiles::governance,
-     "DDS Security: the signed governance document (governance.p7s)"},
-    {"permissions", "--permissions", &dds::SecurityFiles::permissions,
-     "DDS Security: the signed permissions of this identity (permissions.p7s)"},
+// What each file is, in the order of dds::kSecurityFileFields.
+constexpr const char* kFileHelp[] = {
+    "DDS Security: the identity CA certificate (PEM)",
+    "DDS Security: this participant's identity certificate (PEM)",
+    "DDS Security: the certificate's private key (PEM)",
+    "DDS Security: the permissions CA certificate (PEM)",
+    "DDS Security: the signed governance document (governance.p7s)",
+    "DDS Security: the signed permissions of this identity (permissions.p7s)",
 };
+static_assert(std::size(kFileHelp) == dds::kSecurityFileFields.size());
 
 }  // namespace
 
@@ -39,9 +35,10 @@ void add_security_options(CLI::App& app, SecurityArgs& args, const std::string& 
   app.add_option("--security-identity", args.identity,
                  "The identity in --security-dir whose certificate, key and permissions to use")
       ->capture_default_str();
-  for (const FileOption& o : kFileOptions) {
-    app.add_option(o.flag, args.files.*o.member,
-                   std::string(o.help) + "; replaces the one in --security-dir");
+  for (std::size_t i = 0; i < dds::kSecurityFileFields.size(); ++i) {
+    const dds::SecurityFileField& field = dds::kSecurityFileFields[i];
+    app.add_option(flag_of(field), args.files.*field.member,
+                   std::string(kFileHelp[i]) + "; replaces the one in --security-dir");
   }
 }
 
@@ -49,20 +46,23 @@ ResolvedSecurity resolve_security(const SecurityArgs& args, FieldErrors& errors)
   ResolvedSecurity resolved;
   dds::SecurityConfig& config = resolved.config;
   bool any_file = false;
-  for (const FileOption& o : kFileOptions) any_file = any_file || !(args.files.*o.member).empty();
+  for (const dds::SecurityFileField& field : dds::kSecurityFileFields) {
+    any_file = any_file || !(args.files.*field.member).empty();
+  }
   if (args.dir.empty() && !any_file) return resolved;
   config.enabled = true;
   if (!args.dir.empty()) config.files = dds::security_files_in(args.dir, args.identity);
-  for (const FileOption& o : kFileOptions) {
-    if (!(args.files.*o.member).empty()) config.files.*o.member = args.files.*o.member;
+  for (const dds::SecurityFileField& field : dds::kSecurityFileFields) {
+    const std::string& given = args.files.*field.member;
+    if (!given.empty()) config.files.*field.member = given;
   }
   try {
     resolved.subject = dds::check_security_files(config.files).subject;
   } catch (const dds::SecurityError& e) {
     for (const dds::SecurityFileError& f : e.errors()) {
-      const char* flag = "--security-dir";
-      for (const FileOption& o : kFileOptions) {
-        if (f.field == o.field) flag = o.flag;
+      std::string flag = "--security-dir";
+      for (const dds::SecurityFileField& field : dds::kSecurityFileFields) {
+        if (f.field == field.name) flag = flag_of(field);
       }
       errors.push_back(
           {flag, f.path.empty() ? "\"\"" : f.path,

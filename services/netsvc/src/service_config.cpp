@@ -38,9 +38,6 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "max_live_path_vertices",
                                      "uav_id_owners",
                                      "security"};
-const std::vector<std::string> kSecurityKeys{"enabled",     "identity_ca",    "certificate",
-                                             "private_key", "permissions_ca", "governance",
-                                             "permissions"};
 
 std::string field(const std::string& key) {
   return std::string(kSection) + "." + key;
@@ -136,12 +133,9 @@ void read_owners(const YAML::Node& node, const std::string& key, std::vector<Uav
 }
 
 std::string* security_path(dds::SecurityFiles& f, const std::string& key) {
-  if (key == "identity_ca") return &f.identity_ca;
-  if (key == "certificate") return &f.certificate;
-  if (key == "private_key") return &f.private_key;
-  if (key == "permissions_ca") return &f.permissions_ca;
-  if (key == "governance") return &f.governance;
-  if (key == "permissions") return &f.permissions;
+  for (const dds::SecurityFileField& field : dds::kSecurityFileFields) {
+    if (key == field.name) return &(f.*field.member);
+  }
   return nullptr;
 }
 
@@ -165,8 +159,9 @@ void read_security(const YAML::Node& node, dds::SecurityConfig& out, FieldErrors
         read_scalar(entry.second, name, "a file path", *path, errors);
       }
     } else {
-      std::string keys;
-      for (const std::string& k : kSecurityKeys) keys += (keys.empty() ? "" : ", ") + k;
+      std::string keys = "enabled";
+      for (const dds::SecurityFileField& f : dds::kSecurityFileFields)
+        keys += std::string(", ") + f.name;
       errors.push_back({field(name), "(unknown key)", "one of " + keys});
     }
   }
@@ -424,14 +419,10 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
     out << YAML::Key << a.identity << YAML::Value << YAML::DoubleQuoted << a.uav_ids;
   }
   out << YAML::EndMap;
-  const dds::SecurityFiles& f = c.security.files;
   out << YAML::Key << "security" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "enabled" << YAML::Value << c.security.enabled;
-  for (const auto& [key, path] :
-       {std::pair{"identity_ca", &f.identity_ca}, std::pair{"certificate", &f.certificate},
-        std::pair{"private_key", &f.private_key}, std::pair{"permissions_ca", &f.permissions_ca},
-        std::pair{"governance", &f.governance}, std::pair{"permissions", &f.permissions}}) {
-    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << *path;
+  for (const dds::SecurityFileField& f : dds::kSecurityFileFields) {
+    out << YAML::Key << f.name << YAML::Value << YAML::DoubleQuoted << c.security.files.*f.member;
   }
   out << YAML::EndMap;
   out << YAML::EndMap << YAML::EndMap;

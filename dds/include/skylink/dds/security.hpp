@@ -30,6 +30,20 @@ struct SecurityFiles {
   std::string permissions;     // S/MIME-signed permissions of this identity (permissions.p7s)
 };
 
+// The six fields by the name configurations and errors give them (SecurityFileError::field).
+struct SecurityFileField {
+  const char* name;
+  std::string SecurityFiles::*member;
+};
+inline const std::array<SecurityFileField, 6> kSecurityFileFields{{
+    {"identity_ca", &SecurityFiles::identity_ca},
+    {"certificate", &SecurityFiles::certificate},
+    {"private_key", &SecurityFiles::private_key},
+    {"permissions_ca", &SecurityFiles::permissions_ca},
+    {"governance", &SecurityFiles::governance},
+    {"permissions", &SecurityFiles::permissions},
+}};
+
 struct SecurityConfig {
   bool enabled = false;  // false: the participant joins unprotected (a localhost run)
   SecurityFiles files;
