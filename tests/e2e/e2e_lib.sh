@@ -96,14 +96,21 @@ e2e_wait_log() {
   done
 }
 
+# e2e_wait_gone <pid> <seconds> <what>: until the process ends, within the deadline, whatever
+# its exit code (not reaped: `wait` for it).
+e2e_wait_gone() {
+  local pid=$1 deadline=$((SECONDS + $2))
+  while e2e_alive "$pid"; do
+    ((SECONDS < deadline)) || e2e_fail "$3 (pid $pid) still running after $2 s"
+    sleep "$E2E_POLL_S"
+  done
+}
+
 # e2e_expect_exit <pid> <seconds> <exit code> <what>: until the process ends, within the
 # deadline, with that exit code.
 e2e_expect_exit() {
-  local pid=$1 deadline=$((SECONDS + $2)) code=0
-  while e2e_alive "$pid"; do
-    ((SECONDS < deadline)) || e2e_fail "$4 (pid $pid) still running after $2 s"
-    sleep "$E2E_POLL_S"
-  done
+  local pid=$1 code=0
+  e2e_wait_gone "$pid" "$2" "$4"
   wait "$pid" || code=$?
   ((code == $3)) || e2e_fail "$4 exited $code, expected $3"
 }

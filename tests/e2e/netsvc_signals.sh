@@ -31,11 +31,7 @@ kill -STOP "$agent"
 kill -TERM "$pid"
 e2e_wait_log "$E2E_TMP/netsvc-twice.log" "signal=SIGTERM: stopping" 30 "$pid"
 kill -INT "$pid"
-deadline=$((SECONDS + 30))
-while e2e_alive "$pid"; do
-  ((SECONDS < deadline)) || e2e_fail "the service (pid $pid) still runs 30 s after two signals"
-  sleep "$E2E_POLL_S"
-done
+e2e_wait_gone "$pid" 30 "the service after two signals"
 code=0
 wait "$pid" || code=$?
 kill -CONT "$agent" 2>/dev/null || true

@@ -62,11 +62,7 @@ agent=$E2E_LAST_PID
 e2e_wait_log "$E2E_TMP/agent-valid.log" '\] security: on, identity CN=agents-fleet,' 10 "$agent"
 # It waits for a service that is not there: stopped, whatever its exit code, within 10 s.
 kill -TERM "$agent"
-deadline=$((SECONDS + 10))
-while e2e_alive "$agent"; do
-  ((SECONDS < deadline)) || e2e_fail "the control agent still runs 10 s after SIGTERM"
-  sleep "$E2E_POLL_S"
-done
+e2e_wait_gone "$agent" 10 "the control agent after SIGTERM"
 wait "$agent" || true
 echo "valid PKI: skylink-netsvc and skylink-agent start secured"
 
