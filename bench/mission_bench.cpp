@@ -17,11 +17,22 @@ const MissionWorld& world() {
   return w;
 }
 
-// The same scenario with a 5 m radio map.
-const MissionWorld& fine_world() {
+// The same scenario with the radio map before the border table (radio_map.refine false):
+// bilinear squares, the exact model at cell borders and hole edges.
+const MissionWorld& bilinear_world() {
   static const MissionWorld w{[] {
     Scenario s;
-    s.radio_map.step_m = 5.0;
+    s.radio_map.refine = false;
+    return s;
+  }()};
+  return w;
+}
+
+// The same scenario with a 10 m radio map.
+const MissionWorld& coarse_world() {
+  static const MissionWorld w{[] {
+    Scenario s;
+    s.radio_map.step_m = 10.0;
     return s;
   }()};
   return w;
@@ -48,14 +59,21 @@ void BM_MissionExact(benchmark::State& state) {
   fly(state, [](const MissionPlan&) { return world().make_exact_sampler(); });
 }
 
+// The default: the refined 5 m map.
 void BM_MissionRadioMap(benchmark::State& state) {
   world().radio_map(world().scenario().uav.altitude_m);  // built (or loaded) before timing
   fly(state, [](const MissionPlan& plan) { return world().make_sampler(plan.altitude_m); });
 }
 
-void BM_MissionRadioMap5m(benchmark::State& state) {
-  fine_world().radio_map(fine_world().scenario().uav.altitude_m);
-  fly(state, [](const MissionPlan& plan) { return fine_world().make_sampler(plan.altitude_m); });
+void BM_MissionRadioMapBilinear(benchmark::State& state) {
+  bilinear_world().radio_map(bilinear_world().scenario().uav.altitude_m);
+  fly(state,
+      [](const MissionPlan& plan) { return bilinear_world().make_sampler(plan.altitude_m); });
+}
+
+void BM_MissionRadioMap10m(benchmark::State& state) {
+  coarse_world().radio_map(coarse_world().scenario().uav.altitude_m);
+  fly(state, [](const MissionPlan& plan) { return coarse_world().make_sampler(plan.altitude_m); });
 }
 
 // What a sweep does per policy and value: replay a recorded path.
@@ -74,6 +92,7 @@ void BM_MissionReplay(benchmark::State& state) {
 
 BENCHMARK(BM_MissionExact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MissionRadioMap)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MissionRadioMap5m)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionRadioMapBilinear)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionRadioMap10m)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MissionReplay)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -76,4 +76,5 @@ learning:
 radio_map:
   enabled: true                   # precompute link state on a grid per altitude (assumption, docs/model.md)
   step_m: 5                       # m, grid spacing of the radio map (assumption, docs/model.md)
+  refine: true                    # border table at cell borders and hole edges, bicubic elsewhere; false = bilinear + exact at borders (docs/performance.md)
   cache_dir: ""                   # cached maps; "" = $XDG_CACHE_HOME/skylink or ~/.cache/skylink, none = off (assumption, docs/model.md)

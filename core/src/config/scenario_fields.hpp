@@ -99,6 +99,7 @@ template <class Visitor>
 void visit_fields(RadioMapConfig& c, Visitor& v) {
   v.field("enabled", c.enabled);
   v.field("step_m", c.step_m);
+  v.field("refine", c.refine);
   v.field("cache_dir", c.cache_dir);
 }
 

@@ -31,8 +31,7 @@ LinkModel::LinkModel(const Scenario& scenario, Cells cells)
       target_rate_bps_(scenario.link.target_rate_bps) {
   const AntennaConfig& antenna = scenario.antenna;
   vertical_coeff_ = 12.0 / (antenna.vertical_beamwidth_deg * antenna.vertical_beamwidth_deg);
-  horizontal_coeff_ =
-      12.0 / (antenna.horizontal_beamwidth_deg * antenna.horizontal_beamwidth_deg);
+  horizontal_coeff_ = 12.0 / (antenna.horizontal_beamwidth_deg * antenna.horizontal_beamwidth_deg);
   sidelobe_dB_ = antenna.vertical_sidelobe_dB;
   front_back_dB_ = antenna.front_back_ratio_dB;
   // Noise over the UAV's bandwidth, no noise figure (paper Table I: -204 dBW/Hz).
@@ -47,8 +46,8 @@ LinkModel::LinkModel(const Scenario& scenario, Cells cells)
   cell_const_dB_.resize(n);
   std::vector<double> sx, sy, sh;
   // 10 log10(n_u / n_t) + P_b + G_E,max [+ 10 log10 N]  (paper Section II-B)
-  const double share_dB = linear_to_db(static_cast<double>(scenario.link.prb_uav) /
-                                       scenario.network.prb_total);
+  const double share_dB =
+      linear_to_db(static_cast<double>(scenario.link.prb_uav) / scenario.network.prb_total);
   const double array_gain_dB = antenna.array_gain ? linear_to_db(antenna.elements) : 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const Cell& c = cells_[static_cast<std::size_t>(i)];
@@ -83,8 +82,8 @@ LinkWorkspace LinkModel::make_workspace() const {
                             &ws.site_log10_d3d, &ws.site_vertical_dB, &ws.site_p_los}) {
     a->setZero(sites);
   }
-  for (Eigen::ArrayXd* a : {&ws.cell_a, &ws.cell_b, &ws.cell_c, &ws.cell_gain_dB,
-                            &ws.cell_array_factor}) {
+  for (Eigen::ArrayXd* a :
+       {&ws.cell_a, &ws.cell_b, &ws.cell_c, &ws.cell_gain_dB, &ws.cell_array_factor}) {
     a->setZero(cells);
   }
   return ws;
@@ -118,10 +117,9 @@ void LinkModel::compute_powers(const Position3& p, LinkWorkspace& ws) const {
   ws.cell_a -= 360.0 * (ws.cell_a * (1.0 / 360.0)).round();
   // A_E = -min(-(A_E,V + A_E,H), A_m) with A_E,H = -min(12 (phi/phi_3dB)^2, A_m)
   ws.cell_gain_dB =
-      cell_const_dB_ -
-      (-(ws.site_vertical_dB(cell_site_) -
-         (horizontal_coeff_ * ws.cell_a.square()).min(front_back_dB_)))
-          .min(front_back_dB_);
+      cell_const_dB_ - (-(ws.site_vertical_dB(cell_site_) -
+                          (horizontal_coeff_ * ws.cell_a.square()).min(front_back_dB_)))
+                           .min(front_back_dB_);
   // Array factor (U_{N-1}(cos(psi/2)) / N)^2, psi/2 = pi s (cos theta - cos theta_t).
   ws.cell_b = (kPi * spacing_wavelengths_) * (ws.site_cos_theta(cell_site_) - cell_cos_tilt_);
   vector_cos(ws.cell_b.data(), ws.cell_b.data(), cells);
@@ -135,32 +133,89 @@ void LinkModel::compute_powers(const Position3& p, LinkWorkspace& ws) const {
   ws.cell_array_factor = (ws.cell_c * (1.0 / elements_)).square();
 
   // P = exp(ln10/10 (const + A_E - PL)) * G_A, LoS path loss of TR 36.777 Table B-2.
-  out.mean_los_mW = (kDbToNeper * (ws.cell_gain_dB - (pl.los_offset_dB +
-                                                      pl.los_slope * ws.site_log10_d3d(cell_site_))))
-                        .exp() *
-                    ws.cell_array_factor;
+  out.mean_los_mW =
+      (kDbToNeper *
+       (ws.cell_gain_dB - (pl.los_offset_dB + pl.los_slope * ws.site_log10_d3d(cell_site_))))
+          .exp() *
+      ws.cell_array_factor;
 
   out.all_los = pl.always_los;
   if (!pl.always_los) {
     // TR 36.777 Table B-1: 1 within r_1, r1/d + (1 - r1/d) exp(-d/r2) beyond.
     // site_p_los holds d2D here (see above); turn it into Pr^LoS in place.
     ws.site_p_los = (ws.site_p_los > pl.r1_m)
-                        .select(pl.r1_m / ws.site_p_los +
-                                    (1.0 - pl.r1_m / ws.site_p_los) * (-ws.site_p_los / pl.r2_m).exp(),
+                        .select(pl.r1_m / ws.site_p_los + (1.0 - pl.r1_m / ws.site_p_los) *
+                                                              (-ws.site_p_los / pl.r2_m).exp(),
                                 1.0);
     out.los_probability = ws.site_p_los(cell_site_);
     out.all_los = (out.los_probability >= 1.0).all();
-    out.mean_nlos_mW = (kDbToNeper * (ws.cell_gain_dB -
-                                      (pl.nlos_offset_dB +
-                                       pl.nlos_slope * ws.site_log10_d3d(cell_site_))))
-                           .exp() *
-                       ws.cell_array_factor;
-    out.mean_mW = out.los_probability * out.mean_los_mW +
-                  (1.0 - out.los_probability) * out.mean_nlos_mW;
+    out.mean_nlos_mW =
+        (kDbToNeper *
+         (ws.cell_gain_dB - (pl.nlos_offset_dB + pl.nlos_slope * ws.site_log10_d3d(cell_site_))))
+            .exp() *
+        ws.cell_array_factor;
+    out.mean_mW =
+        out.los_probability * out.mean_los_mW + (1.0 - out.los_probability) * out.mean_nlos_mW;
   } else {
     out.los_probability.setOnes();
     out.mean_nlos_mW = out.mean_los_mW;
     out.mean_mW = out.mean_los_mW;
+  }
+}
+
+// compute_powers() for one cell at a time, in the same order of operations; cos and atan2
+// are the same element-wise functions, so the two agree to the rounding of exp and log.
+void LinkModel::mean_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n,
+                               double* out) const {
+  const UmaAvCoefficients pl = uma_av_coefficients(p.z_m, carrier_GHz_);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto cell = static_cast<Eigen::Index>(cells[k]);
+    const int site = cell_site_[cell];
+    const double dx = p.x_m - site_x_m_[site];
+    const double dy = p.y_m - site_y_m_[site];
+    const double dz = p.z_m - site_height_m_[site];
+    const double d2d_sq = dx * dx + dy * dy;
+    const double d3d = std::max(std::sqrt(d2d_sq + dz * dz), kMinDistance_m);
+    const double cos_theta = dz / d3d;
+    const double d2d = std::sqrt(d2d_sq);
+    double theta = 0.0, phi = 0.0;
+    vector_atan2(&d2d, &dz, &theta, 1);
+    vector_atan2(&dy, &dx, &phi, 1);
+    const double theta_deg = theta * (180.0 / kPi);
+    const double phi_deg = phi * (180.0 / kPi);
+    const double log10_d3d = std::log(d3d) * (1.0 / std::numbers::ln10);
+    // TR 36.873 Table 7.1-1, as in compute_powers().
+    const double vertical_dB =
+        -std::min(vertical_coeff_ * (theta_deg - 90.0) * (theta_deg - 90.0), sidelobe_dB_);
+    double a = phi_deg - cell_azimuth_deg_[cell];
+    a -= 360.0 * std::round(a * (1.0 / 360.0));
+    const double gain_dB =
+        cell_const_dB_[cell] -
+        std::min(-(vertical_dB - std::min(horizontal_coeff_ * a * a, front_back_dB_)),
+                 front_back_dB_);
+    double b = (kPi * spacing_wavelengths_) * (cos_theta - cell_cos_tilt_[cell]);
+    vector_cos(&b, &b, 1);
+    double u_prev = 1.0, u = elements_ == 1 ? 1.0 : 2.0 * b;
+    for (int e = 2; e < elements_; ++e) {
+      const double next = 2.0 * b * u - u_prev;  // Chebyshev U_e
+      u_prev = u;
+      u = next;
+    }
+    const double array_factor = (u * (1.0 / elements_)) * (u * (1.0 / elements_));
+    const double los_mW =
+        std::exp(kDbToNeper * (gain_dB - (pl.los_offset_dB + pl.los_slope * log10_d3d))) *
+        array_factor;
+    if (pl.always_los) {
+      out[k] = los_mW;
+      continue;
+    }
+    // TR 36.777 Table B-1.
+    const double p_los =
+        d2d > pl.r1_m ? pl.r1_m / d2d + (1.0 - pl.r1_m / d2d) * std::exp(-d2d / pl.r2_m) : 1.0;
+    const double nlos_mW =
+        std::exp(kDbToNeper * (gain_dB - (pl.nlos_offset_dB + pl.nlos_slope * log10_d3d))) *
+        array_factor;
+    out[k] = p_los * los_mW + (1.0 - p_los) * nlos_mW;
   }
 }
 

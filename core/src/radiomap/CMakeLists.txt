@@ -1,1 +1,1 @@
-target_sources(skylink_core PRIVATE grid.cpp radio_map.cpp)
+target_sources(skylink_core PRIVATE border_table.cpp grid.cpp radio_map.cpp)

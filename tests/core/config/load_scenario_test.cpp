@@ -71,6 +71,7 @@ learning:
   window_segments: -3
 radio_map:
   enabled: False
+  refine: false
   cache_dir: 'cache dir'
 )");
   EXPECT_EQ(s.network.layout, "csv");
@@ -86,6 +87,7 @@ radio_map:
   EXPECT_EQ(s.learning.objective_weights, (std::array<double, 4>{0.1, 0.2, 0.3, 0.4}));
   EXPECT_EQ(s.learning.window_segments, -3);  // a range problem, for validate_scenario()
   EXPECT_FALSE(s.radio_map.enabled);
+  EXPECT_FALSE(s.radio_map.refine);
   EXPECT_EQ(s.radio_map.cache_dir, "cache dir");
 }
 
@@ -133,8 +135,8 @@ TEST(ScenarioKeyPaths, ListsNestedKeysInFileOrder) {
   EXPECT_NE(std::find(keys.begin(), keys.end(), "uav.power.induced_power_W"), keys.end());
   EXPECT_NE(std::find(keys.begin(), keys.end(), "learning.objective_weights"), keys.end());
   // 9 network + 9 antenna + 3 channel + 5 link + 5 uav + 8 power + 6 mission + 8 learning
-  // + 3 radio_map, counted from scenario.hpp.
-  EXPECT_EQ(keys.size(), 56u);
+  // + 4 radio_map, counted from scenario.hpp.
+  EXPECT_EQ(keys.size(), 57u);
 }
 
 }  // namespace

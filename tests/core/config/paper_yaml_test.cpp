@@ -67,8 +67,8 @@ TEST(PaperYaml, CommentsEveryKey) {
     EXPECT_NE(line.find(" # "), std::string::npos) << "no comment on: " << line;
     EXPECT_NE(line.find('('), std::string::npos) << "no source on: " << line;
   }
-  // 56 keys and 9 section headers (8 top-level sections and uav.power).
-  EXPECT_EQ(keys, 65);
+  // 57 keys and 9 section headers (8 top-level sections and uav.power).
+  EXPECT_EQ(keys, 66);
 }
 
 TEST(ConfigDocs, DescribeEveryKey) {

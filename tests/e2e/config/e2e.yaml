@@ -76,4 +76,5 @@ learning:
 radio_map:
   enabled: false                  # exact link model on every sample: no map to build (paper.yaml: true)
   step_m: 5                       # m, grid spacing of the radio map (assumption, docs/model.md)
+  refine: true                    # border table at cell borders and hole edges, bicubic elsewhere; false = bilinear + exact at borders (docs/performance.md)
   cache_dir: none                 # no disk cache: the tests write nothing outside their temp dir

@@ -97,6 +97,10 @@ struct LearningConfig {
 struct RadioMapConfig {
   bool enabled = true;
   double step_m = 5.0;
+  // true: squares on a cell border or a coverage-hole edge are resolved by the border table
+  // (border_table.hpp) and smooth squares interpolated bicubically; false: bilinear squares
+  // and the exact model on every sample at a border (the map before the border table).
+  bool refine = true;
   std::string cache_dir;  // "" = $XDG_CACHE_HOME/skylink or ~/.cache/skylink; "none" = no disk cache
 };
 

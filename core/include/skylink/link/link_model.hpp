@@ -17,13 +17,13 @@
 namespace skylink {
 
 struct LinkMetrics {
-  std::size_t serving = 0;      // index into cells()
-  int serving_cell_id = 0;      // the operator's cell_id
-  double rx_dBm = 0.0;          // mean received power from the serving cell
-  double sinr_dB = 0.0;         // mean SINR: S / (N + sum_k I_k), each a mean power
-  double se_bps_per_Hz = 0.0;   // E[log2(1 + SINR)] over fading and LoS state
-  double rate_bps = 0.0;        // W E[log2(1 + SINR)], W = n_u * PRB bandwidth
-  bool disconnected = false;    // rate_bps < target rate (paper Section II-C)
+  std::size_t serving = 0;     // index into cells()
+  int serving_cell_id = 0;     // the operator's cell_id
+  double rx_dBm = 0.0;         // mean received power from the serving cell
+  double sinr_dB = 0.0;        // mean SINR: S / (N + sum_k I_k), each a mean power
+  double se_bps_per_Hz = 0.0;  // E[log2(1 + SINR)] over fading and LoS state
+  double rate_bps = 0.0;       // W E[log2(1 + SINR)], W = n_u * PRB bandwidth
+  bool disconnected = false;   // rate_bps < target rate (paper Section II-C)
 };
 
 // Everything one evaluation needs, allocated once per thread and reused: evaluation then
@@ -32,8 +32,8 @@ struct LinkWorkspace {
   CellPowers powers;
   ErgodicRateWorkspace rate;
   // Per-site and per-cell intermediates of compute_powers().
-  Eigen::ArrayXd site_dx, site_dy, site_dz, site_d2d_sq, site_d3d, site_cos_theta,
-      site_theta_deg, site_phi_deg, site_log10_d3d, site_vertical_dB, site_p_los;
+  Eigen::ArrayXd site_dx, site_dy, site_dz, site_d2d_sq, site_d3d, site_cos_theta, site_theta_deg,
+      site_phi_deg, site_log10_d3d, site_vertical_dB, site_p_los;
   Eigen::ArrayXd cell_a, cell_b, cell_c, cell_gain_dB, cell_array_factor;
 };
 
@@ -54,6 +54,11 @@ class LinkModel {
   // Precondition: 22.5 < p.z_m <= 300 (validated at the input edge).
   void compute_powers(const Position3& p, LinkWorkspace& ws) const;
 
+  // Mean received power of a few cells at p, out[k] for cells[k]: compute_powers()'s
+  // mean_mW for just those cells (the radio map's border squares decide association with it).
+  void mean_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n,
+                      double* out) const;
+
   // The strongest cell by mean received power (ties: lowest index).
   std::size_t strongest(const CellPowers& powers) const;
 
@@ -73,7 +78,7 @@ class LinkModel {
   Cells cells_;
   // Co-located cells share a site: geometry and path loss are computed once per site.
   Eigen::ArrayXd site_x_m_, site_y_m_, site_height_m_;
-  Eigen::ArrayXi cell_site_;     // site index of each cell
+  Eigen::ArrayXi cell_site_;  // site index of each cell
   Eigen::ArrayXd cell_azimuth_deg_, cell_cos_tilt_, cell_const_dB_;
   ErgodicRateIntegrator rate_;
   double carrier_GHz_;

@@ -25,14 +25,16 @@ struct GridSpec {
 };
 
 // One grid point, the probe columns in compact form.
+// 32 bytes: the flag sits in the padding before the doubles.
 struct GridPoint {
   std::int32_t serving = 0;  // index into LinkModel::cells()
   float rx_dBm = 0.0f;
   float sinr_dB = 0.0f;
+  bool disconnected = false;
   double se_bps_per_Hz = 0.0;
   double rate_bps = 0.0;
-  bool disconnected = false;
 };
+static_assert(sizeof(GridPoint) == 32);
 
 struct Grid {
   GridSpec spec;
@@ -51,8 +53,8 @@ Grid evaluate_grid(const LinkModel& model, const GridSpec& spec, unsigned thread
 
 struct GridSummary {
   double disconnected_fraction = 0.0;
-  std::size_t serving_cells = 0;     // distinct cells serving at least one point
-  double handovers_per_km = 0.0;     // serving-cell changes per km along rows and columns
+  std::size_t serving_cells = 0;  // distinct cells serving at least one point
+  double handovers_per_km = 0.0;  // serving-cell changes per km along rows and columns
   std::size_t handovers = 0;
   double flown_km = 0.0;
 };

@@ -1,28 +1,41 @@
 // The radio map cache: the exact model evaluated once on a grid per altitude, then read by
 // missions. Inside a grid square whose four corners agree on the serving cell and on being
-// connected or not, SINR and rate are interpolated bilinearly; anywhere else (a cell border
-// or the edge of a coverage hole) the sample is evaluated exactly, so every handover and
-// every disconnection border is placed by the exact model. docs/performance.md measures the
-// error against the exact path.
+// connected or not, SINR and rate are interpolated: bicubically where the 4 x 4 neighbourhood
+// agrees too, else bilinearly. A square on a cell border or at the edge of a coverage hole is
+// resolved by the border table (border_table.hpp); only a sample whose rate is within a
+// guard band of the target rate there is evaluated exactly. With radio_map.refine false the
+// map is the one before the border table: bilinear squares, and the exact model on every
+// sample of a border square. docs/performance.md measures both against the exact path.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "skylink/mission/exact_sampler.hpp"
+#include "skylink/radiomap/border_table.hpp"
 #include "skylink/radiomap/grid.hpp"
 
 namespace skylink {
 
 class RadioMap {
  public:
-  explicit RadioMap(Grid grid) : grid_(std::move(grid)) {}
+  // A refined map (non-empty borders) also marks its smooth squares, derived from the grid.
+  explicit RadioMap(Grid grid, BorderTable borders = {});
   const Grid& grid() const { return grid_; }
-  std::size_t memory_bytes() const { return grid_.points.size() * sizeof(GridPoint); }
+  const BorderTable& borders() const { return borders_; }
+  // Whether square (i, j) = j * (nx - 1) + i is interpolated bicubically: its whole 4 x 4
+  // neighbourhood has one serving cell and one connectivity. Always false when not refined.
+  bool smooth(std::size_t square) const { return !smooth_.empty() && smooth_[square] != 0; }
+  std::size_t memory_bytes() const {
+    return grid_.points.size() * sizeof(GridPoint) + borders_.memory_bytes() + smooth_.size();
+  }
 
  private:
   Grid grid_;
+  BorderTable borders_;               // empty unless radio_map.refine
+  std::vector<std::uint8_t> smooth_;  // per square; empty unless radio_map.refine
 };
 
 // The grid of a scenario's area at one height, at radio_map.step_m.
@@ -37,10 +50,11 @@ std::string radio_map_key(const Scenario& scenario, const Cells& cells, double h
 std::string radio_map_cache_dir(const RadioMapConfig& config);
 
 // Loads the map from the cache folder when a file with the same key exists and reads back whole;
-// otherwise builds it on `threads` threads and, when cache_dir is set, writes it there.
+// otherwise builds it (the grid, then the border table when radio_map.refine) on
+// `threads` threads and, when cache_dir is set, writes it there.
 std::shared_ptr<const RadioMap> load_or_build_radio_map(const Scenario& scenario,
-                                                         const LinkModel& model,
-                                                         double height_m, unsigned threads);
+                                                        const LinkModel& model, double height_m,
+                                                        unsigned threads);
 
 class RadioMapSampler final : public LinkSampler {
  public:
@@ -51,13 +65,23 @@ class RadioMapSampler final : public LinkSampler {
 
   std::size_t exact_samples() const { return exact_samples_; }
   std::size_t map_samples() const { return map_samples_; }
+  std::size_t border_samples() const { return border_samples_; }  // of map_samples()
 
  private:
+  // The state from a border square's candidates; false when the sample falls in the guard
+  // band (or the previous cell is no candidate, with hysteresis) and needs the exact model.
+  bool sample_border(std::size_t square, const Position3& p, double fx, double fy,
+                     std::int32_t previous_serving, LinkState& out) const;
+
   std::shared_ptr<const RadioMap> map_;
   ExactSampler exact_;
   bool hysteresis_;
+  double hysteresis_linear_;
+  const LinkModel& model_;
+  double target_rate_bps_;
   std::size_t exact_samples_ = 0;
   std::size_t map_samples_ = 0;
+  std::size_t border_samples_ = 0;
 };
 
 }  // namespace skylink
