@@ -72,8 +72,11 @@ void refine_hole_edge(const LinkModel& model, const GridSpec& spec, std::size_t 
   }
 }
 
-void refine_square(const LinkModel& model, const GridSpec& spec, std::size_t i, std::size_t j,
+void refine_square(const LinkModel& model, const Grid& grid, std::size_t i, std::size_t j,
                    LinkWorkspace& ws, std::vector<BorderCandidate>& out, std::vector<float>& fine) {
+  const GridSpec& spec = grid.spec;
+  const GridPoint* points[4] = {&grid.at(i, j), &grid.at(i + 1, j), &grid.at(i, j + 1),
+                                &grid.at(i + 1, j + 1)};
   const Position3 corners[4] = {{spec.x(i), spec.y(j), spec.height_m},
                                 {spec.x(i + 1), spec.y(j), spec.height_m},
                                 {spec.x(i), spec.y(j + 1), spec.height_m},
@@ -91,8 +94,14 @@ void refine_square(const LinkModel& model, const GridSpec& spec, std::size_t i, 
   for (int corner = 0; corner < 4; ++corner) {
     model.compute_powers(corners[corner], ws);
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      const LinkMetrics m = model.metrics(ws, static_cast<std::size_t>(cells[k]));
       BorderCandidate& c = out[first + k];
+      const GridPoint& point = *points[corner];
+      if (cells[k] == point.serving) {  // the grid point holds this very evaluation
+        c.sinr_dB[corner] = point.sinr_dB;
+        c.rate_bps[corner] = point.rate_bps;
+        continue;
+      }
+      const LinkMetrics m = model.metrics(ws, static_cast<std::size_t>(cells[k]));
       c.sinr_dB[corner] = static_cast<float>(m.sinr_dB);
       c.rate_bps[corner] = m.rate_bps;
     }
@@ -127,7 +136,7 @@ BorderTable build_border_table(const LinkModel& model, const Grid& grid, unsigne
       for (std::size_t i = 0; i < sx; ++i) {
         if (!is_border_square(grid, i, j)) continue;
         const std::size_t before = rows[j].size();
-        refine_square(model, spec, i, j, ws, rows[j], fine_rows[j]);
+        refine_square(model, grid, i, j, ws, rows[j], fine_rows[j]);
         counts[j][i] = static_cast<std::uint32_t>(rows[j].size() - before);
       }
     }
