@@ -76,13 +76,13 @@ service:
 
   # Link samples of one segment, (path / segments) / sample_spacing_m: a segment is computed
   # at once on one worker, so this bounds the time one command holds a worker, and the
-  # service's stop. A sample costs ~3 us through the radio map and up to ~90 us with the exact
+  # service's stop. A sample costs ~0.2 us through the radio map and up to ~90 us with the exact
   # model at the lowest altitudes, so 5000 (100 times the paper's 50) is at most ~0.45 s per
   # segment. Allowed [1, 1000000]. No flag.
   max_segment_samples: 5000
 
   # With the scenario's radio_map.enabled: the altitudes served. Each has a radio map, built
-  # (or read from radio_map.cache_dir) when the service starts, ~15-20 s and 58 MB each for
+  # (or read from radio_map.cache_dir) when the service starts, ~40 s and 83 MB each for
   # the paper's area at 5 m; a registration at any other altitude_m is refused. [] = the
   # scenario's uav.altitude_m only. At most 16, each in (22.5, 300], none twice. Without the
   # radio map this is ignored: the exact model serves every altitude. No flag.
