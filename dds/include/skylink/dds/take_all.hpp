@@ -34,9 +34,14 @@ void take_all(eprosima::fastdds::dds::DataReader& reader, F&& f, std::int32_t ba
     for (fdds::LoanableCollection::size_type i = 0; i < taken; ++i) {
       f(static_cast<const T&>(data[i]), static_cast<const fdds::SampleInfo&>(infos[i]));
     }
-    // A short batch emptied the reader: no second walk just to hear NO_DATA. A sample that
-    // arrives meanwhile calls the listener again.
-    if (taken < static_cast<fdds::LoanableCollection::size_type>(batch)) break;
+    // A short batch usually emptied the reader: then no second walk just to hear NO_DATA.
+    // Usually, not always: Fast DDS 2.9 does not call the listener again for a sample that
+    // arrived while this one ran, and at 10,000 UAVs such samples were left in the reader
+    // for good (UAVs that never got their KPI). The unread count is a counter, not a walk.
+    if (taken < static_cast<fdds::LoanableCollection::size_type>(batch) &&
+        reader.get_unread_count(false) == 0) {
+      break;
+    }
   }
 }
 
