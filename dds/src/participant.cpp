@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "skylink/batchTypeObject.h"
 #include "skylink/commandTypeObject.h"
 #include "skylink/dds/dds_logger.hpp"
 #include "skylink/dds/return_code.hpp"
@@ -45,6 +46,7 @@ void register_type_objects() {
     registerstatusTypes();
     registerkpiTypes();
     registercommandTypes();
+    registerbatchTypes();
   });
 }
 
@@ -83,6 +85,10 @@ fdds::TypeSupport type_support(TopicId id) {
       return make_type_support<msg::LinkKpi>();
     case TopicId::speed_command:
       return make_type_support<msg::SpeedCommand>();
+    case TopicId::link_kpi_batch:
+      return make_type_support<msg::LinkKpiBatch>();
+    case TopicId::speed_command_batch:
+      return make_type_support<msg::SpeedCommandBatch>();
   }
   throw std::logic_error("unknown TopicId");
 }

@@ -136,7 +136,8 @@ fdds::DataWriterQos writer_qos(fdds::Publisher& publisher, TopicId id,
     qos.writer_resource_limits().reader_filters_allocation =
         eprosima::fastrtps::ResourceLimitedContainerConfig::fixed_size_configuration(0);
   }
-  if (overrides.kpi_filtered_readers_max && id == TopicId::link_kpi) {
+  if (overrides.kpi_filtered_readers_max &&
+      (id == TopicId::link_kpi || id == TopicId::link_kpi_batch)) {
     auto& filters = qos.writer_resource_limits().reader_filters_allocation;
     filters.maximum = *overrides.kpi_filtered_readers_max;
     if (filters.initial > filters.maximum) {

@@ -32,11 +32,13 @@ std::string type_name_of() {
   return typename TopicTraits<T>::PubSubType().getName();
 }
 
-// Every Skylink type's first member is `@key uint32 uav_id` (idl/skylink/*.idl).
+// Every Skylink type's first member is `@key uint32 uav_id` (idl/skylink/*.idl), or, for the
+// batch types, `@key uint32 batch_id`: the same filter selects a batch by its id.
 bool is_skylink_type(const char* type_name) {
-  static const std::array<std::string, 4> names = {
+  static const std::array<std::string, 6> names = {
       type_name_of<msg::Registration>(), type_name_of<msg::RegistrationStatus>(),
-      type_name_of<msg::LinkKpi>(), type_name_of<msg::SpeedCommand>()};
+      type_name_of<msg::LinkKpi>(),      type_name_of<msg::SpeedCommand>(),
+      type_name_of<msg::LinkKpiBatch>(), type_name_of<msg::SpeedCommandBatch>()};
   return type_name != nullptr && std::find(names.begin(), names.end(), type_name) != names.end();
 }
 

@@ -9,6 +9,8 @@
     skylink_registration_status_writer   (service)  skylink_registration_status_reader   (agent)
     skylink_link_kpi_writer              (service)  skylink_link_kpi_reader              (agent)
     skylink_speed_command_writer         (agent)    skylink_speed_command_reader         (service)
+    skylink_link_kpi_batch_writer        (service)  skylink_link_kpi_batch_reader        (agent)
+    skylink_speed_command_batch_writer   (agent)    skylink_speed_command_batch_reader   (service)
   docs/dds.md explains each choice; the comments below give the short reason.
 
   Fleet size. Every keyed endpoint, writer AND reader, is sized for 10,000 UAVs
@@ -355,6 +357,144 @@
           <kind>VOLATILE</kind>
         </durability>
       </qos>
+    </data_reader>
+
+    <!-- ================================================================================
+         Batched delivery (batch.idl): skylink/link_kpi_batch (service -> agent) and
+         skylink/speed_command_batch (agent -> service), one instance per batch (an agent
+         process's batch_id), one sample per round carrying up to MAX_BATCH_UAVS (256)
+         entries, about 33 KiB full (batch.idl says why not more).
+         RELIABLE + VOLATILE, as the per-UAV KPI and command topics they replace.
+         KEEP_ALL within 256 samples per batch, on writers and readers: a batch carries many
+         UAVs' segments, so no sample may replace an older one (KEEP_LAST would drop a whole
+         round for a reader that is a few samples behind). A reliable writer frees a sample
+         once every reader acknowledged it, at the latest at the next heartbeat (100 ms); a
+         batch writes at most a few hundred samples a second (a flush every 2 ms at worst,
+         docs/dds.md "Batched delivery"), so 256 holds more than the samples of one heartbeat
+         period; only a reader that does not keep up fills it, and then the writer blocks up
+         to max_blocking_time (1 s) rather than drop a batch.
+         No instance bound (0): the batches are bounded by the UAVs the service serves.
+         DYNAMIC_REUSABLE memory: a sample is allocated at its own size (many are below the
+         type's 33 KiB bound) and reused; preallocating the bound for 256 slots would cost
+         8 MiB per endpoint.
+         SYNCHRONOUS publish mode, as for the per-UAV topics (a sample is never fragmented).
+         ================================================================================ -->
+    <data_writer profile_name="skylink_link_kpi_batch_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>1</sec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <publishMode>
+          <kind>SYNCHRONOUS</kind>
+        </publishMode>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+    </data_writer>
+
+    <data_reader profile_name="skylink_link_kpi_batch_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="skylink_speed_command_batch_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>1</sec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <publishMode>
+          <kind>SYNCHRONOUS</kind>
+        </publishMode>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+    </data_writer>
+
+    <!-- The service's reader: unbounded instances as its per-UAV command reader (a peer
+         inventing batch_ids cannot fill the table before a genuine batch), each bounded. -->
+    <data_reader profile_name="skylink_speed_command_batch_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <!-- ================================================================================

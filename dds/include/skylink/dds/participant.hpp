@@ -1,5 +1,5 @@
-// One DDS participant per process, with the four Skylink topics. RAII: the constructor loads
-// the QoS profiles, creates the DomainParticipant, registers the four types, creates the
+// One DDS participant per process, with the six Skylink topics. RAII: the constructor loads
+// the QoS profiles, creates the DomainParticipant, registers the six types, creates the
 // topics, one Publisher and one Subscriber; the destructor deletes everything it created in
 // reverse order of creation, dependents first (readers, writers, filtered topics, subscriber,
 // publisher, topics, participant). Every Fast DDS failure throws std::runtime_error with a message.

@@ -50,9 +50,9 @@ struct QosOverrides {
   std::optional<std::int32_t> fleet_size;
   // Flow controller for the ASYNCHRONOUS writers (link_kpi and speed_command in the XML).
   std::optional<FlowLimit> flow_limit;
-  // writer_resource_limits.reader_filters_allocation.maximum of the link_kpi writer: how many
-  // ContentFilteredTopic readers it filters for (Fast DDS default 32; readers past that
-  // filter for themselves). Not readable from XML in 2.9.
+  // writer_resource_limits.reader_filters_allocation.maximum of the link_kpi and
+  // link_kpi_batch writers: how many ContentFilteredTopic readers they filter for (Fast DDS
+  // default 32; readers past that filter for themselves). Not readable from XML in 2.9.
   std::optional<std::size_t> kpi_filtered_readers_max;
   // UDPv4 only: no shared-memory transport, so that processes on one machine talk as if on
   // different hosts (network namespaces share /dev/shm).

@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "skylink/batchPubSubTypes.h"
 #include "skylink/commandPubSubTypes.h"
 #include "skylink/dds/topics.hpp"
 #include "skylink/kpiPubSubTypes.h"
@@ -38,6 +39,18 @@ template <>
 struct TopicTraits<msg::SpeedCommand> {
   using PubSubType = msg::SpeedCommandPubSubType;
   static constexpr TopicId topic = TopicId::speed_command;
+};
+
+template <>
+struct TopicTraits<msg::LinkKpiBatch> {
+  using PubSubType = msg::LinkKpiBatchPubSubType;
+  static constexpr TopicId topic = TopicId::link_kpi_batch;
+};
+
+template <>
+struct TopicTraits<msg::SpeedCommandBatch> {
+  using PubSubType = msg::SpeedCommandBatchPubSubType;
+  static constexpr TopicId topic = TopicId::speed_command_batch;
 };
 
 // The IDL spells the reason bound as a literal (see status.idl); keep it equal to the constant.
