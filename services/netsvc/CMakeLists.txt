@@ -2,12 +2,14 @@
 # thin main that maps SIGINT/SIGTERM to a clean stop.
 add_library(skylink_netsvc STATIC
   src/admission.cpp
+  src/command_batch.cpp
   src/command_line.cpp
   src/counters.cpp
   src/fleet_log.cpp
   src/fleet_store.cpp
   src/fleet_text.cpp
   src/fleet_writers.cpp
+  src/kpi_batcher.cpp
   src/kpi_hold.cpp
   src/latency_window.cpp
   src/loggers.cpp

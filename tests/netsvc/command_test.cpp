@@ -164,9 +164,9 @@ TEST(NetsvcCommand, KpiWaitsForTheAgentsReader) {
   const auto received = kpis.block_for(1);
   ASSERT_EQ(received.size(), 1u);
   EXPECT_EQ(received[0].data.segment_index(), 0u);
-  const ServiceStats stats = service->stats();
-  EXPECT_EQ(stats.kpis_held, 0u);
-  EXPECT_EQ(stats.kpis_published, 1u);
+  // The count follows the write's return, and the reader may hold the sample before that.
+  EXPECT_TRUE(service->wait_for(
+      [](const ServiceStats& s) { return s.kpis_held == 0 && s.kpis_published == 1; }, kWait));
   EXPECT_EQ(service->uav_state(6), UavState::flying);
 }
 

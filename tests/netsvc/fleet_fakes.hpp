@@ -8,14 +8,15 @@
 #include <functional>
 #include <memory>
 #include <set>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "fleet_publisher.hpp"
 #include "fleet_store.hpp"
+#include "service_fixture.hpp"  // small_scenario(): 6 segments over a few cells, exact model
 #include "skylink/config/scenario.hpp"
 #include "skylink/mission/mission_world.hpp"
-#include "service_fixture.hpp"  // small_scenario(): 6 segments over a few cells, exact model
 
 namespace skylink::netsvc::testing {
 
@@ -41,8 +42,11 @@ class RecordingPublisher final : public FleetPublisher {
     events.push_back(event);
     return true;
   }
-  bool kpi_reader_of(const dds::WriterGuid& participant) const override {
-    return matched.count(participant.guidPrefix) != 0;
+  bool kpi_reader_of(const dds::WriterGuid& participant, bool batched) const override {
+    return (batched ? matched_batch : matched).count(participant.guidPrefix) != 0;
+  }
+  void expect_batch_kpis(const BatchKey& batch, std::size_t commands) override {
+    expected.emplace_back(batch, commands);
   }
 
   // The events since the last take().
@@ -53,8 +57,10 @@ class RecordingPublisher final : public FleetPublisher {
   }
 
   std::vector<FleetEvent> events;
-  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> matched;
-  std::function<void(const FleetEvent&)> on_publish;  // runs inside publish()
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> matched;        // link_kpi readers
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> matched_batch;  // link_kpi_batch readers
+  std::vector<std::pair<BatchKey, std::size_t>> expected;          // expect_batch_kpis calls
+  std::function<void(const FleetEvent&)> on_publish;               // runs inside publish()
 };
 
 // A DataWriter `entity` of participant `participant`.

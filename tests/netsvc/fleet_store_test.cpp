@@ -51,7 +51,7 @@ class FleetStoreTest : public ::testing::Test {
 
   FleetStore::CommandOutcome command(std::uint32_t id, std::uint32_t segment, double speed_mps,
                                      const dds::WriterGuid& writer = owner) {
-    return store.accept_command({id, segment, speed_mps, writer, clock.now()});
+    return store.accept_command({id, segment, speed_mps, writer, clock.now(), std::nullopt});
   }
 
   SegmentTicket accept(std::uint32_t id, std::uint32_t segment, double speed_mps = 1.0) {

@@ -72,12 +72,12 @@ TEST_F(KpiHoldTest, ReleasesAParticipantsSegmentsWhenItsReaderMatches) {
   ASSERT_TRUE(hold(2, agent_b, t0 + 10s));
   ASSERT_TRUE(hold(3, writer_guid(1, 7), t0 + 10s));  // another writer of agent a's process
   EXPECT_EQ(hold_.size(), 3u);
-  std::vector<std::uint32_t> released = uavs_of(hold_.release(writer_guid(1, 42)));
+  std::vector<std::uint32_t> released = uavs_of(hold_.release(writer_guid(1, 42), false));
   std::sort(released.begin(), released.end());
   EXPECT_EQ(released, (std::vector<std::uint32_t>{1, 3}));
   EXPECT_EQ(hold_.size(), 1u);
-  EXPECT_TRUE(hold_.release(agent_a).empty());
-  const auto rest = hold_.release(agent_b);
+  EXPECT_TRUE(hold_.release(agent_a, false).empty());
+  const auto rest = hold_.release(agent_b, false);
   ASSERT_EQ(rest.size(), 1u);
   EXPECT_EQ(rest[0].ticket.uav_id, 2u);
   EXPECT_EQ(rest[0].flown.segment.index, 2u);  // what was flown comes back whole
@@ -98,7 +98,7 @@ TEST_F(KpiHoldTest, ReleasesAtTheDeadlineRegardless) {
 
 TEST_F(KpiHoldTest, AReleasedUavHeldAgainKeepsOnlyItsNewDeadline) {
   ASSERT_TRUE(hold(1, agent_a, t0 + 5s));
-  ASSERT_EQ(hold_.release(agent_a).size(), 1u);
+  ASSERT_EQ(hold_.release(agent_a, false).size(), 1u);
   ASSERT_TRUE(hold(1, agent_a, t0 + 20s));           // its next segment, held again
   EXPECT_TRUE(hold_.release_due(t0 + 10s).empty());  // the first deadline no longer applies
   EXPECT_EQ(uavs_of(hold_.release_due(t0 + 20s)), std::vector<std::uint32_t>{1});

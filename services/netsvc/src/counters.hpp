@@ -23,6 +23,8 @@ struct Counters {
   Counter commands_accepted{0};
   std::array<Counter, kDropReasons> commands_dropped{};
   Counter kpis_published{0};
+  Counter command_batches_received{0};
+  Counter kpi_batches_published{0};
   Counter answers_withheld{0};
 
   static void bump(Counter& counter) { counter.fetch_add(1, std::memory_order_relaxed); }

@@ -1,6 +1,6 @@
 // What the fleet decides to publish, in core terms: statuses, KPIs and the disposal of a UAV's
 // instances. The fleet store queues them per UAV in decision order; FleetWriters translates
-// them into RegistrationStatus and LinkKpi samples at the DDS edge.
+// them into RegistrationStatus, LinkKpi and LinkKpiBatch samples at the DDS edge.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,20 @@
 #include "skylink/mission/segment_result.hpp"
 
 namespace skylink::netsvc {
+
+// The batch a UAV registered in (Registration::batch_id, batch.idl) and the participant that
+// registered it: the key of its LinkKpiBatch instance. batch_id 0: the per-UAV topics.
+struct BatchKey {
+  std::uint32_t batch_id = 0;
+  eprosima::fastrtps::rtps::GuidPrefix_t owner;
+  bool batched() const { return batch_id != 0; }
+  friend bool operator<(const BatchKey& a, const BatchKey& b) {
+    return a.batch_id != b.batch_id ? a.batch_id < b.batch_id : a.owner < b.owner;
+  }
+  friend bool operator==(const BatchKey& a, const BatchKey& b) {
+    return a.batch_id == b.batch_id && a.owner == b.owner;
+  }
+};
 
 // Statuses go to the instance of (uav_id, registration_writer): the DataWriter whose
 // registration they answer (status.idl).
@@ -40,6 +54,8 @@ struct SegmentKpi {
   double altitude_m = 0.0;
   double next_v_lo_mps = 0.0;
   double next_v_hi_mps = 0.0;
+  BatchKey batch;            // batched: gathered into the batch's LinkKpiBatch
+  bool joins_batch = false;  // batched: the UAV's first KPI (it joins the batch instance)
 };
 
 // A status instance, or the UAV's KPI instance, is disposed (unregistered).
@@ -47,11 +63,18 @@ struct StatusDisposed {
   std::uint32_t uav_id = 0;
   dds::WriterGuid registration_writer;
 };
+// Batched: the UAV leaves its batch; the batch instance is disposed with its last UAV.
 struct KpiDisposed {
   std::uint32_t uav_id = 0;
+  BatchKey batch;
+};
+// A batched UAV's segment that was expected (its command accepted) gives no KPI: it failed.
+struct BatchKpiSkipped {
+  std::uint32_t uav_id = 0;
+  BatchKey batch;
 };
 
-using FleetEvent =
-    std::variant<StatusAccepted, StatusRejected, SegmentKpi, StatusDisposed, KpiDisposed>;
+using FleetEvent = std::variant<StatusAccepted, StatusRejected, SegmentKpi, StatusDisposed,
+                                KpiDisposed, BatchKpiSkipped>;
 
 }  // namespace skylink::netsvc

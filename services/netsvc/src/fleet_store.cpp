@@ -218,7 +218,16 @@ void FleetStore::admit(const RegistrationRequest& request, PreparedMission prepa
       throw std::logic_error("FleetStore::admit: uav_id " + std::to_string(uav_id) + " is " +
                              state_name(record.state) + ", not finished");
     }
-    kpi_instance = record.kpi_instance;  // the same key: the writer keeps the instance
+    // The same key: the writer keeps the instance. A batched UAV's key is its batch: in
+    // another batch (or none), it leaves the old one.
+    const BatchKey old_batch = batch_of(record);
+    kpi_instance = record.kpi_instance;
+    if (kpi_instance && !(old_batch == BatchKey{request.batch_id, writer.guidPrefix})) {
+      if (old_batch.batched() || request.batch_id != 0) {
+        stripe.outbox.emplace_back(KpiDisposed{uav_id, old_batch});
+        kpi_instance = false;
+      }
+    }
     // The finished record's status instance goes now (its linger entry finds it replaced).
     if (!dds::same_writer(record.owner, writer)) {
       stripe.outbox.emplace_back(StatusDisposed{uav_id, record.owner});
@@ -229,6 +238,7 @@ void FleetStore::admit(const RegistrationRequest& request, PreparedMission prepa
   ++state_counts_[static_cast<std::size_t>(UavState::registered)];
   record.state = UavState::registered;
   record.owner = writer;
+  record.batch_id = request.batch_id;
   record.path_vertices = request.path_vertices;
   record.identity = prepared.identity;
   record.world = std::move(prepared.world);
@@ -246,9 +256,9 @@ void FleetStore::admit(const RegistrationRequest& request, PreparedMission prepa
   stripe.outbox.emplace_back(accepted_event({uav_id, writer}, record));
   const MissionPlan& plan = record.mission->plan();
   logger(kRegistryLog)
-      ->debug("uav={}: registered segments={} speeds={} altitude_m={} path_m={} owner={}", uav_id,
-              plan.segments, plan.speeds_mps.size(), plan.altitude_m, plan.trajectory->length_m(),
-              prefix_text(writer));
+      ->debug("uav={}: registered segments={} speeds={} altitude_m={} path_m={} owner={} batch={}",
+              uav_id, plan.segments, plan.speeds_mps.size(), plan.altitude_m,
+              plan.trajectory->length_m(), prefix_text(writer), request.batch_id);
   publish_outbox(stripe, std::move(lock));
 }
 
@@ -257,6 +267,13 @@ StatusAccepted FleetStore::accepted_event(const StatusInstance& instance, const 
   return {
       instance.first,          instance.second,        static_cast<std::uint32_t>(plan.segments),
       plan.speeds_mps.front(), plan.speeds_mps.back(), record.identity.v_step_mps};
+}
+
+void FleetStore::drop_command(const CommandRequest& command, DropReason reason,
+                              const std::string& detail) {
+  Counters::bump(counters_.commands_dropped[static_cast<std::size_t>(reason)]);
+  log_.drop(command.uav_id, command.segment_index, command.speed_mps, reason, command.received,
+            [&] { return detail; });
 }
 
 FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& command) {
@@ -278,6 +295,14 @@ FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& comm
     return drop(DropReason::wrong_writer, [&] {
       return "writer " + dds::to_string(command.writer) +
              " is not of the registering participant " + prefix_text(record->owner);
+    });
+  }
+  // A batch entry is for a UAV of that batch (the participant is checked above); the per-UAV
+  // topic serves every UAV.
+  if (command.batch_id && *command.batch_id != record->batch_id) {
+    return drop(DropReason::wrong_batch, [&] {
+      return record->batch_id == 0 ? std::string("the UAV uses the per-UAV topics")
+                                   : fmt::format("the UAV is in batch {}", record->batch_id);
     });
   }
   if (!is_live(record->state)) {
@@ -314,6 +339,7 @@ FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& comm
   ticket.arm = *arm;
   ticket.received = command.received;
   ticket.owner = record->owner;
+  ticket.batch = batch_of(*record);
   ticket.generation = record->generation;
   ticket.mission = record->mission;
   ticket.world = record->world;
@@ -339,11 +365,13 @@ bool FleetStore::complete_segment(const SegmentTicket& ticket, FlownSegment flow
   note_activity(stripe, id, *record, now);
   const MissionPlan& plan = record->mission->plan();
   const dds::NextSpeedRange next = dds::next_speed_range(plan.speeds_mps, record->feasible_arms);
+  const bool joins_batch = !record->kpi_instance;
   record->kpi_instance = true;
   // The record has moved on before the write: the agent's next command may arrive before
   // write() returns.
-  stripe.outbox.emplace_back(
-      SegmentKpi{id, std::move(flown.segment), plan.altitude_m, next.v_lo_mps, next.v_hi_mps});
+  stripe.outbox.emplace_back(SegmentKpi{id, std::move(flown.segment), plan.altitude_m,
+                                        next.v_lo_mps, next.v_hi_mps, batch_of(*record),
+                                        joins_batch});
   publish_outbox(stripe, std::move(lock));
   return true;
 }
@@ -356,6 +384,8 @@ void FleetStore::fail_segment(const SegmentTicket& ticket, const std::string& er
   record->busy = false;
   --busy_count_;
   finish(stripe, ticket.uav_id, *record, UavState::failed, now_());
+  if (ticket.batch.batched())
+    stripe.outbox.emplace_back(BatchKpiSkipped{ticket.uav_id, ticket.batch});
   logger(kRegistryLog)
       ->error("uav={} seg={}: failed: {}", ticket.uav_id, ticket.segment_index, error);
   Counters::bump(counters_.rejections[msg::REASON_INTERNAL_ERROR]);
@@ -404,7 +434,7 @@ void FleetStore::expire(Stripe& stripe, std::uint32_t uav_id, Record& record,
                   record.next_segment, seconds_of(limits_.command_deadline))});
   // No KPI is due any more; the status instance stays for the linger time so that a live but
   // slow agent still reads REASON_EXPIRED.
-  if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{uav_id});
+  if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{uav_id, batch_of(record)});
   record.kpi_instance = false;
   logger(kRegistryLog)
       ->info("uav={} seg={}: expired after {:.3f} s of silence", uav_id, record.next_segment,
@@ -438,7 +468,7 @@ bool FleetStore::handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry
     return true;
   }
   if (is_live(record->state)) return false;  // cannot happen: a record lingers once finished
-  if (record->kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id});
+  if (record->kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id, batch_of(*record)});
   stripe.outbox.emplace_back(StatusDisposed{id, record->owner});
   --state_counts_[static_cast<std::size_t>(record->state)];
   logger(kRegistryLog)->debug("uav={}: {} instances disposed", id, state_name(record->state));
@@ -470,7 +500,7 @@ void FleetStore::dispose_all() {
   for (Stripe& stripe : stripes_) {
     std::unique_lock lock(stripe.mutex);
     for (const auto& [id, record] : stripe.records) {
-      if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id});
+      if (record.kpi_instance) stripe.outbox.emplace_back(KpiDisposed{id, batch_of(record)});
       stripe.outbox.emplace_back(StatusDisposed{id, record.owner});
       if (is_live(record.state)) count_live(record, -1);
       --state_counts_[static_cast<std::size_t>(record.state)];

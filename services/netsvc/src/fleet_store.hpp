@@ -81,6 +81,7 @@ struct RegistrationRequest {
   bool allocation_applies = false;
   std::string identity;
   std::optional<std::string> allocated_to;
+  std::uint32_t batch_id = 0;  // Registration::batch_id: 0 per-UAV topics, else the batch
   // Whether the registration asks for this mission (same_mission with the sample).
   std::function<bool(const MissionIdentity&, const Trajectory&)> same_mission;
 };
@@ -99,6 +100,9 @@ struct CommandRequest {
   double speed_mps = 0.0;
   dds::WriterGuid writer;  // the commanding DataWriter
   std::chrono::steady_clock::time_point received;
+  // The SpeedCommandBatch's batch_id when the command is an entry of one; nullopt on the
+  // per-UAV topic (which serves batched UAVs too).
+  std::optional<std::uint32_t> batch_id;
 };
 
 // One accepted command: the segment its holder must fly, then complete or fail.
@@ -108,6 +112,7 @@ struct SegmentTicket {
   std::size_t arm = 0;
   std::chrono::steady_clock::time_point received;
   dds::WriterGuid owner;         // the registering participant (whose KPI reader counts)
+  BatchKey batch;                // where its KPI goes (batch_id 0: link_kpi)
   std::uint64_t generation = 0;  // of the record that accepted it
   std::shared_ptr<Mission> mission;
   std::shared_ptr<const MissionWorld> world;  // the mission's world (for the sampler)
@@ -150,6 +155,9 @@ class FleetStore {
 
   // A command: a ticket for the segment, or why it is dropped (counted and rate-limit logged).
   CommandOutcome accept_command(const CommandRequest& command);
+  // A command dropped before accept_command (an entry of a malformed SpeedCommandBatch):
+  // counted and rate-limit logged as the store's own drops.
+  void drop_command(const CommandRequest& command, DropReason reason, const std::string& detail);
   // The ticket's segment was flown: the record moves on (FLYING or DONE) and the KPI is
   // published. False if the ticket's record is gone (deactivate gave up waiting for it).
   bool complete_segment(const SegmentTicket& ticket, FlownSegment flown);
@@ -175,7 +183,8 @@ class FleetStore {
  private:
   struct Record {
     UavState state = UavState::registered;
-    dds::WriterGuid owner;  // the registering writer; commands must come from its participant
+    dds::WriterGuid owner;       // the registering writer; commands must come from its participant
+    std::uint32_t batch_id = 0;  // Registration::batch_id (0: per-UAV topics)
     std::uint64_t path_vertices = 0;  // what the registration counts in max_live_path_vertices
     MissionIdentity identity;
     std::shared_ptr<const MissionWorld> world;
@@ -184,9 +193,10 @@ class FleetStore {
     std::size_t next_segment = 0;            // the index the next command must carry
     std::vector<std::size_t> feasible_arms;  // for that segment (Mission::feasible_arms())
     bool busy = false;                       // a segment is queued or in flight
-    bool kpi_instance = false;               // a KPI of this UAV was written (same key kept)
-    bool silence_queued = false;             // its silence deadline is in the expiry queue
-    Clock::time_point last_activity;         // last status or KPI decided
+    bool kpi_instance = false;        // a KPI of this UAV was written (same key kept); batched: it
+                                      // is a member of its batch's instance
+    bool silence_queued = false;      // its silence deadline is in the expiry queue
+    Clock::time_point last_activity;  // last status or KPI decided
   };
 
   enum class Due : std::uint8_t {
@@ -229,6 +239,9 @@ class FleetStore {
   bool keep_loose(Stripe& stripe, const StatusInstance& instance, Clock::time_point now);
   void forget_loose(Stripe& stripe, std::map<StatusInstance, std::uint64_t>::iterator it);
   static StatusAccepted accepted_event(const StatusInstance& instance, const Record& record);
+  static BatchKey batch_of(const Record& record) {
+    return {record.batch_id, record.owner.guidPrefix};
+  }
   // The live records' share of the limits: +1 / -1 when a record becomes / stops being live.
   void count_live(const Record& record, int delta);
   std::uint64_t live_of_participant(const dds::WriterGuid& writer) const;

@@ -2,9 +2,11 @@
 
 #include <fastdds/rtps/common/InstanceHandle.h>
 
+#include <algorithm>
 #include <fastdds/dds/common/InstanceHandle.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 
+#include "skylink/batch.h"
 #include "skylink/dds/kpi_translation.hpp"
 #include "skylink/dds/return_code.hpp"
 #include "skylink/dds/status_translation.hpp"
@@ -48,6 +50,15 @@ bool unregister(fdds::DataWriter& writer, T key, const char* what) {
   return true;
 }
 
+// The key members of a batch's instance (batch.idl).
+msg::LinkKpiBatch batch_key_sample(const BatchKey& batch) {
+  msg::LinkKpiBatch sample;
+  sample.batch_id(batch.batch_id);
+  std::copy(std::begin(batch.owner.value), std::end(batch.owner.value),
+            sample.owner_prefix().begin());
+  return sample;
+}
+
 template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
@@ -57,15 +68,17 @@ Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace
 
-// Matched link_kpi readers, counted per participant (GUID prefix).
+// Matched link_kpi (or link_kpi_batch) readers, counted per participant (GUID prefix).
 class FleetWriters::KpiMatches final : public fdds::DataWriterListener {
  public:
+  KpiMatches(const char* topic, bool batched) : topic_(topic), batched_(batched) {}
+
   void on_publication_matched(fdds::DataWriter*,
                               const fdds::PublicationMatchedStatus& status) override {
     const dds::WriterGuid reader =
         eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
     bool first = false;
-    std::function<void(const dds::WriterGuid&)> callback;
+    std::function<void(const dds::WriterGuid&, bool)> callback;
     {
       const std::lock_guard lock(mutex_);
       int& count = readers_[reader.guidPrefix];
@@ -77,9 +90,9 @@ class FleetWriters::KpiMatches final : public fdds::DataWriterListener {
       }
       callback = callback_;
     }
-    logger(kDdsLog)->debug("topic=skylink/link_kpi: reader {} {}", dds::to_string(reader),
+    logger(kDdsLog)->debug("topic={}: reader {} {}", topic_, dds::to_string(reader),
                            status.current_count_change > 0 ? "matched" : "unmatched");
-    if (first && callback) callback(reader);
+    if (first && callback) callback(reader, batched_);
   }
 
   bool has(const dds::WriterGuid& participant) const {
@@ -87,26 +100,40 @@ class FleetWriters::KpiMatches final : public fdds::DataWriterListener {
     return readers_.count(participant.guidPrefix) != 0;
   }
 
-  void set_callback(std::function<void(const dds::WriterGuid&)> callback) {
+  void set_callback(std::function<void(const dds::WriterGuid&, bool)> callback) {
     const std::lock_guard lock(mutex_);
     callback_ = std::move(callback);
   }
 
  private:
+  const char* topic_;
+  bool batched_;
   mutable std::mutex mutex_;
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, int> readers_;
-  std::function<void(const dds::WriterGuid&)> callback_;
+  std::function<void(const dds::WriterGuid&, bool)> callback_;
 };
 
-FleetWriters::FleetWriters(dds::Participant& participant)
-    : participant_(participant), kpi_matches_(std::make_unique<KpiMatches>()) {
+FleetWriters::FleetWriters(dds::Participant& participant, Counters& counters)
+    : participant_(participant),
+      counters_(counters),
+      kpi_matches_(std::make_unique<KpiMatches>(dds::kLinkKpiTopic, false)),
+      batch_matches_(std::make_unique<KpiMatches>(dds::kLinkKpiBatchTopic, true)),
+      batcher_(
+          [this](const BatchKey& b, std::uint32_t round, std::vector<msg::LinkKpi> kpis) {
+            return write_batch(b, round, std::move(kpis));
+          },
+          [this](const BatchKey& b) { dispose_batch(b); }, msg::MAX_BATCH_UAVS) {
   status_ = &participant_.create_writer(dds::TopicId::registration_status, writer_options());
   try {
     dds::WriterOptions kpi_options = writer_options();
     kpi_options.listener = kpi_matches_.get();
     kpi_options.mask = fdds::StatusMask::publication_matched();
     kpi_ = &participant_.create_writer(dds::TopicId::link_kpi, kpi_options);
+    dds::WriterOptions batch_options = kpi_options;
+    batch_options.listener = batch_matches_.get();
+    kpi_batch_ = &participant_.create_writer(dds::TopicId::link_kpi_batch, batch_options);
   } catch (...) {
+    if (kpi_ != nullptr) participant_.delete_writer(*kpi_);
     participant_.delete_writer(*status_);
     throw;
   }
@@ -115,6 +142,7 @@ FleetWriters::FleetWriters(dds::Participant& participant)
 // Reverse order of creation.
 FleetWriters::~FleetWriters() {
   try {
+    participant_.delete_writer(*kpi_batch_);
     participant_.delete_writer(*kpi_);
     participant_.delete_writer(*status_);
   } catch (const std::exception& e) {  // the participant deletes what is left
@@ -122,12 +150,52 @@ FleetWriters::~FleetWriters() {
   }
 }
 
-void FleetWriters::on_new_kpi_participant(std::function<void(const dds::WriterGuid&)> callback) {
-  kpi_matches_->set_callback(std::move(callback));
+void FleetWriters::on_new_kpi_participant(
+    std::function<void(const dds::WriterGuid&, bool batched)> callback) {
+  kpi_matches_->set_callback(callback);
+  batch_matches_->set_callback(std::move(callback));
 }
 
-bool FleetWriters::kpi_reader_of(const dds::WriterGuid& participant) const {
-  return kpi_matches_->has(participant);
+void FleetWriters::set_batch_schedule(KpiBatcher::Schedule schedule) {
+  batcher_.set_schedule(std::move(schedule));
+}
+
+bool FleetWriters::kpi_reader_of(const dds::WriterGuid& participant, bool batched) const {
+  return (batched ? batch_matches_ : kpi_matches_)->has(participant);
+}
+
+void FleetWriters::expect_batch_kpis(const BatchKey& batch, std::size_t commands) {
+  batcher_.expect(batch, commands);
+}
+
+void FleetWriters::flush_batches() {
+  batcher_.flush_all();
+}
+
+bool FleetWriters::write_batch(const BatchKey& batch, std::uint32_t round,
+                               std::vector<msg::LinkKpi> kpis) {
+  msg::LinkKpiBatch sample = batch_key_sample(batch);
+  sample.round(round);
+  const std::size_t entries = kpis.size();
+  sample.kpis(std::move(kpis));
+  const ReturnCode code = kpi_batch_->write(&sample, fdds::HANDLE_NIL);
+  if (code != ReturnCode::RETCODE_OK) {
+    logger(kDdsLog)->error("batch={} owner={}: write link_kpi_batch of {} KPIs failed: {}",
+                           batch.batch_id, dds::to_string(batch.owner), entries,
+                           dds::return_code_name(code));
+    return false;
+  }
+  Counters::bump(counters_.kpi_batches_published);
+  return true;
+}
+
+void FleetWriters::dispose_batch(const BatchKey& batch) {
+  msg::LinkKpiBatch key = batch_key_sample(batch);
+  const ReturnCode code = kpi_batch_->unregister_instance(&key, fdds::HANDLE_NIL);
+  if (code != ReturnCode::RETCODE_OK && code != ReturnCode::RETCODE_PRECONDITION_NOT_MET) {
+    logger(kDdsLog)->warn("batch={}: dispose link_kpi_batch failed: {}", batch.batch_id,
+                          dds::return_code_name(code));
+  }
 }
 
 bool FleetWriters::publish(const FleetEvent& event) {
@@ -146,14 +214,26 @@ bool FleetWriters::publish(const FleetEvent& event) {
           },
           [this](const SegmentKpi& e) {
             const dds::NextSpeedRange next{e.next_v_lo_mps, e.next_v_hi_mps};
-            return write(*kpi_, dds::to_dds_kpi(e.uav_id, e.segment, e.altitude_m, next),
-                         "link_kpi");
+            msg::LinkKpi kpi = dds::to_dds_kpi(e.uav_id, e.segment, e.altitude_m, next);
+            if (e.batch.batched()) {
+              batcher_.add(e.batch, std::move(kpi), e.joins_batch);
+              return true;
+            }
+            return write(*kpi_, std::move(kpi), "link_kpi");
+          },
+          [this](const BatchKpiSkipped& e) {
+            batcher_.skip(e.batch);
+            return true;
           },
           [this](const StatusDisposed& e) {
             return unregister(*status_, dds::status_key_sample({e.uav_id, e.registration_writer}),
                               "registration_status");
           },
           [this](const KpiDisposed& e) {
+            if (e.batch.batched()) {
+              batcher_.leave(e.batch);
+              return true;
+            }
             msg::LinkKpi key;
             key.uav_id(e.uav_id);
             return unregister(*kpi_, std::move(key), "link_kpi");
@@ -164,7 +244,7 @@ bool FleetWriters::publish(const FleetEvent& event) {
 void FleetWriters::wait_acknowledged(std::chrono::milliseconds timeout) {
   const auto seconds = std::chrono::duration<double>(timeout).count();
   const eprosima::fastrtps::Duration_t max_wait(seconds);
-  for (fdds::DataWriter* writer : {status_, kpi_}) {
+  for (fdds::DataWriter* writer : {status_, kpi_, kpi_batch_}) {
     const ReturnCode code = writer->wait_for_acknowledgments(max_wait);
     if (code != ReturnCode::RETCODE_OK) {
       logger(kDdsLog)->warn("{}: not every reader acknowledged within {} s ({})",

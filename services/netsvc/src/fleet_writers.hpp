@@ -1,5 +1,6 @@
-// The service's two DataWriters, registration_status and link_kpi, behind FleetPublisher: the
-// fleet's events become samples here (dds::accepted_status / rejected_status, dds::to_dds_kpi).
+// The service's DataWriters, registration_status, link_kpi and link_kpi_batch, behind
+// FleetPublisher: the fleet's events become samples here (dds::accepted_status /
+// rejected_status, dds::to_dds_kpi; batched UAVs' KPIs through the KpiBatcher).
 // Disposal is unregister_instance with autodispose: the agents see the instance disposed, and
 // the writer frees the instance once every reader has acknowledged it (Fast DDS keeps an
 // instance that is only disposed).
@@ -14,7 +15,9 @@
 #include <memory>
 #include <mutex>
 
+#include "counters.hpp"
 #include "fleet_publisher.hpp"
+#include "kpi_batcher.hpp"
 #include "skylink/dds/participant.hpp"
 
 namespace skylink::netsvc {
@@ -22,17 +25,23 @@ namespace skylink::netsvc {
 class FleetWriters final : public FleetPublisher {
  public:
   // Throws std::runtime_error when a writer cannot be created.
-  explicit FleetWriters(dds::Participant& participant);
+  FleetWriters(dds::Participant& participant, Counters& counters);
   ~FleetWriters() override;
   FleetWriters(const FleetWriters&) = delete;
   FleetWriters& operator=(const FleetWriters&) = delete;
 
-  // Called (on a DDS thread, no lock held) when the link_kpi writer matches a reader of a
-  // participant it had no reader of. Set before readers can match.
-  void on_new_kpi_participant(std::function<void(const dds::WriterGuid&)> callback);
+  // Called (on a DDS thread, no lock held) when the link_kpi writer (batched: the
+  // link_kpi_batch writer) matches a reader of a participant it had no reader of. Set before
+  // readers can match.
+  void on_new_kpi_participant(std::function<void(const dds::WriterGuid&, bool batched)> callback);
+  // Where the batcher arms its flush bound (the service's timer). Set before any KPI.
+  void set_batch_schedule(KpiBatcher::Schedule schedule);
 
   bool publish(const FleetEvent& event) override;
-  bool kpi_reader_of(const dds::WriterGuid& participant) const override;
+  bool kpi_reader_of(const dds::WriterGuid& participant, bool batched) const override;
+  void expect_batch_kpis(const BatchKey& batch, std::size_t commands) override;
+  // Writes every gathered batch KPI now (deactivate).
+  void flush_batches();
 
   // Waits, at most `timeout`, until every matched reader acknowledged everything written.
   void wait_acknowledged(std::chrono::milliseconds timeout);
@@ -40,10 +49,17 @@ class FleetWriters final : public FleetPublisher {
  private:
   class KpiMatches;
 
+  bool write_batch(const BatchKey& batch, std::uint32_t round, std::vector<msg::LinkKpi> kpis);
+  void dispose_batch(const BatchKey& batch);
+
   dds::Participant& participant_;
-  std::unique_ptr<KpiMatches> kpi_matches_;               // the link_kpi writer's listener
-  eprosima::fastdds::dds::DataWriter* status_ = nullptr;  // owned by participant_
-  eprosima::fastdds::dds::DataWriter* kpi_ = nullptr;     // owned by participant_
+  Counters& counters_;
+  std::unique_ptr<KpiMatches> kpi_matches_;    // the link_kpi writer's listener
+  std::unique_ptr<KpiMatches> batch_matches_;  // the link_kpi_batch writer's listener
+  KpiBatcher batcher_;
+  eprosima::fastdds::dds::DataWriter* status_ = nullptr;     // owned by participant_
+  eprosima::fastdds::dds::DataWriter* kpi_ = nullptr;        // owned by participant_
+  eprosima::fastdds::dds::DataWriter* kpi_batch_ = nullptr;  // owned by participant_
 };
 
 }  // namespace skylink::netsvc

@@ -5,28 +5,31 @@
 namespace skylink::netsvc {
 
 bool KpiHold::hold(const SegmentTicket& ticket, FlownSegment& flown, Clock::time_point deadline) {
-  if (publisher_.kpi_reader_of(ticket.owner)) return false;  // the common case: no lock here
+  const bool batched = ticket.batch.batched();
+  // The common case: no lock here.
+  if (publisher_.kpi_reader_of(ticket.owner, batched)) return false;
   {
     // Asked again under the lock: release() runs under it after the match was recorded, so a
     // segment cannot be held after the release that was meant for it.
     const std::lock_guard lock(mutex_);
-    if (!open_ || publisher_.kpi_reader_of(ticket.owner)) return false;
+    if (!open_ || publisher_.kpi_reader_of(ticket.owner, batched)) return false;
     const std::uint64_t generation = next_generation_++;
     held_[ticket.uav_id] = Entry{Held{ticket, std::move(flown)}, generation};
     deadlines_.push({deadline, ticket.uav_id, generation, Kind::deadline});
     size_.store(held_.size());
   }
   logger(kRegistryLog)
-      ->info("uav={} seg={}: KPI held until the agent's link_kpi reader is matched", ticket.uav_id,
-             ticket.segment_index);
+      ->info("uav={} seg={}: KPI held until the agent's {} reader is matched", ticket.uav_id,
+             ticket.segment_index, batched ? "link_kpi_batch" : "link_kpi");
   return true;
 }
 
-std::vector<KpiHold::Held> KpiHold::release(const dds::WriterGuid& participant) {
+std::vector<KpiHold::Held> KpiHold::release(const dds::WriterGuid& participant, bool batched) {
   std::vector<Held> released;
   const std::lock_guard lock(mutex_);
   for (auto it = held_.begin(); it != held_.end();) {
-    if (!dds::same_participant(it->second.held.ticket.owner, participant)) {
+    const SegmentTicket& ticket = it->second.held.ticket;
+    if (!dds::same_participant(ticket.owner, participant) || ticket.batch.batched() != batched) {
       ++it;
       continue;
     }

@@ -38,8 +38,9 @@ class KpiHold {
   // `flown` is untouched and the caller completes the segment.
   bool hold(const SegmentTicket& ticket, FlownSegment& flown, Clock::time_point deadline);
 
-  // The segments held for that participant (its first reader matched).
-  std::vector<Held> release(const dds::WriterGuid& participant);
+  // The segments held for that participant (its first reader matched), those of batched
+  // UAVs (`batched`, the link_kpi_batch reader) or of the others (the link_kpi reader).
+  std::vector<Held> release(const dds::WriterGuid& participant, bool batched);
   // The segments whose deadline is at or before `now`, in deadline order.
   std::vector<Held> release_due(Clock::time_point now);
   // Every held segment; nothing is held from now on, until open().

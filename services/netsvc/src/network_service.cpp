@@ -4,6 +4,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "command_batch.hpp"
 #include "counters.hpp"
 #include "dds_listeners.hpp"
 #include "fleet_store.hpp"
@@ -12,6 +13,7 @@
 #include "latency_window.hpp"
 #include "registration_desk.hpp"
 #include "segment_flight.hpp"
+#include "skylink/batchPubSubTypes.h"
 #include "skylink/commandPubSubTypes.h"
 #include "skylink/config/load_scenario.hpp"
 #include "skylink/config/validate_scenario.hpp"
@@ -56,8 +58,11 @@ class WritersOutlet final : public FleetPublisher {
   bool publish(const FleetEvent& event) override {
     return writers != nullptr && writers->publish(event);
   }
-  bool kpi_reader_of(const dds::WriterGuid& participant) const override {
-    return writers != nullptr && writers->kpi_reader_of(participant);
+  bool kpi_reader_of(const dds::WriterGuid& participant, bool batched) const override {
+    return writers != nullptr && writers->kpi_reader_of(participant, batched);
+  }
+  void expect_batch_kpis(const BatchKey& batch, std::size_t commands) override {
+    if (writers != nullptr) writers->expect_batch_kpis(batch, commands);
   }
 
   FleetWriters* writers = nullptr;  // set by configure() and shutdown(), with no thread running
@@ -122,10 +127,34 @@ struct NetworkService::Impl {
   void on_command(const msg::SpeedCommand& command, const dds::WriterGuid& writer,
                   Clock::time_point received) {
     Counters::bump(counters.commands_received);
-    const CommandRequest request{command.uav_id(), command.segment_index(), command.speed_mps(),
-                                 writer, received};
+    const CommandRequest request{
+        command.uav_id(), command.segment_index(), command.speed_mps(), writer, received,
+        std::nullopt};
     FleetStore::CommandOutcome outcome = store.accept_command(request);
     if (auto* ticket = std::get_if<SegmentTicket>(&outcome)) {
+      if (!workers.post([this, t = *ticket](SamplerCache& samplers) mutable {
+            flight->fly(std::move(t), samplers);
+          })) {
+        store.fail_segment(*ticket, "the worker pool is stopped");
+      }
+    }
+    changes.notify();
+  }
+
+  // Every entry goes through accept_command as a per-UAV command of the batch's writer; the
+  // accepted ones' KPIs are announced to the batcher before any of them can be flown.
+  void on_command_batch(const msg::SpeedCommandBatch& batch, const dds::WriterGuid& writer,
+                        Clock::time_point received) {
+    Counters::bump(counters.command_batches_received);
+    counters.commands_received.fetch_add(batch.commands().size(), std::memory_order_relaxed);
+    std::vector<FleetStore::CommandOutcome> outcomes =
+        accept_command_batch(store, batch, writer, received);
+    std::size_t accepted = 0;
+    for (const auto& outcome : outcomes) accepted += std::holds_alternative<SegmentTicket>(outcome);
+    outlet.expect_batch_kpis({batch.batch_id(), writer.guidPrefix}, accepted);
+    for (auto& outcome : outcomes) {
+      auto* ticket = std::get_if<SegmentTicket>(&outcome);
+      if (ticket == nullptr) continue;
       if (!workers.post([this, t = *ticket](SamplerCache& samplers) mutable {
             flight->fly(std::move(t), samplers);
           })) {
@@ -198,11 +227,20 @@ struct NetworkService::Impl {
     }
     command_options.listener = &command_listener;
     command_reader = &participant->create_reader(dds::TopicId::speed_command, command_options);
+    // Batches are not filtered by a shard: a batch may hold UAVs of several shards, and each
+    // shard serves its own entries (the others are dropped as unknown).
+    dds::ReaderOptions batch_options = registration_options;
+    batch_options.filtered_topic = nullptr;
+    batch_options.profile_variant.clear();
+    batch_options.listener = &command_batch_listener;
+    command_batch_reader =
+        &participant->create_reader(dds::TopicId::speed_command_batch, batch_options);
   }
 
   // Reverse order of creation; no listener runs once delete_reader returned.
   void delete_readers() {
-    for (fdds::DataReader** reader : {&command_reader, &registration_reader}) {
+    for (fdds::DataReader** reader :
+         {&command_batch_reader, &command_reader, &registration_reader}) {
       if (*reader == nullptr) continue;
       try {
         participant->delete_reader(**reader);
@@ -242,7 +280,13 @@ struct NetworkService::Impl {
       dds::kSpeedCommandTopic, [this](const msg::SpeedCommand& c, const dds::WriterGuid& w,
                                       Clock::time_point t) { on_command(c, w, t); }};
   fdds::DataReader* registration_reader = nullptr;  // owned by participant
-  fdds::DataReader* command_reader = nullptr;       // owned by participant
+  SampleListener<msg::SpeedCommandBatch> command_batch_listener{
+      dds::kSpeedCommandBatchTopic,
+      [this](const msg::SpeedCommandBatch& b, const dds::WriterGuid& w, Clock::time_point t) {
+        on_command_batch(b, w, t);
+      }};
+  fdds::DataReader* command_reader = nullptr;        // owned by participant
+  fdds::DataReader* command_batch_reader = nullptr;  // owned by participant
 
   mutable std::mutex summary_mutex;
   ServiceStats summary_stats;
@@ -296,7 +340,7 @@ void NetworkService::configure() {
     if (service.security.enabled) {
       bind_identities_to_certificates(service, *s.participant, s.participants);
     }
-    s.writers = std::make_unique<FleetWriters>(*s.participant);
+    s.writers = std::make_unique<FleetWriters>(*s.participant, s.counters);
     StoreLimits limits;
     limits.max_uavs = service.max_uavs;
     limits.max_uavs_per_participant = service.max_uavs_per_participant;
@@ -308,8 +352,13 @@ void NetworkService::configure() {
     // KPIs held until an agent's reader matched are released on the timer thread, never on
     // the DDS thread that reports the match. When the timer does not run (inactive, or
     // deactivating), nothing is held or deactivate() releases it.
-    s.writers->on_new_kpi_participant([&s](const dds::WriterGuid& reader) {
-      s.timer.schedule(Clock::now(), [&s, reader] { s.flight->release(reader); });
+    s.writers->on_new_kpi_participant([&s](const dds::WriterGuid& reader, bool batched) {
+      s.timer.schedule(Clock::now(), [&s, reader, batched] { s.flight->release(reader, batched); });
+    });
+    // A batch's flush bound runs on the timer thread; when the timer does not run, the
+    // batcher writes at once.
+    s.writers->set_batch_schedule([&s](Clock::time_point due, std::function<void()> task) {
+      return s.timer.schedule(due, std::move(task));
     });
     s.desk =
         std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters, registration,
@@ -408,6 +457,7 @@ void NetworkService::deactivate() {
   s.registration_thread.stop();  // queued registrations are answered REASON_SHUTTING_DOWN
   s.kpi_clock.stop();
   s.timer.stop();
+  s.writers->flush_batches();
   s.log_summary();
   s.store.dispose_all();
   s.writers->wait_acknowledged(kAckTimeout);

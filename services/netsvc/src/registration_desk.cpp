@@ -28,6 +28,9 @@ void RegistrationDesk::handle(const msg::Registration& sample, const dds::Writer
   request.uav_id = sample.uav_id();
   request.writer = writer;
   request.fields_ok = check.ok();
+  // Any uint32 is a valid batch_id: 0 asks for the per-UAV topics, anything else names the
+  // batch of this participant that the UAV is delivered in.
+  request.batch_id = sample.batch_id();
   if (!check.ok()) request.field_errors = joined(check.errors);
   if (!owners_.empty()) {
     request.allocation_applies = true;

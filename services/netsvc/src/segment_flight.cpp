@@ -63,8 +63,8 @@ void SegmentFlight::complete_released(std::vector<KpiHold::Held> released) {
   if (!released.empty()) changes_.notify();
 }
 
-void SegmentFlight::release(const dds::WriterGuid& participant) {
-  complete_released(hold_.release(participant));
+void SegmentFlight::release(const dds::WriterGuid& participant, bool batched) {
+  complete_released(hold_.release(participant, batched));
 }
 
 void SegmentFlight::release_due(Clock::time_point now) {

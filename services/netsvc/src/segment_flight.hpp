@@ -34,8 +34,9 @@ class SegmentFlight {
   // The flown segment's end: held for discovery, or completed and its KPI published.
   void complete(const SegmentTicket& ticket, FlownSegment flown);
 
-  // Completes the segments held for that participant (its first link_kpi reader matched).
-  void release(const dds::WriterGuid& participant);
+  // Completes the segments held for that participant (its first link_kpi reader matched;
+  // `batched`: its first link_kpi_batch reader, for the batched UAVs' segments).
+  void release(const dds::WriterGuid& participant, bool batched);
   // Completes the held segments whose deadline (command_deadline_s) passed: their KPIs go
   // out regardless.
   void release_due(Clock::time_point now);

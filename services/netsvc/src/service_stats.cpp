@@ -36,6 +36,12 @@ const char* drop_reason_name(DropReason reason) {
       return "wrong_writer";
     case DropReason::shutting_down:
       return "shutting_down";
+    case DropReason::batch_duplicate:
+      return "batch_duplicate";
+    case DropReason::batch_bound:
+      return "batch_bound";
+    case DropReason::wrong_batch:
+      return "wrong_batch";
   }
   return "?";
 }
@@ -60,6 +66,8 @@ std::string format_summary(const ServiceStats& now, const ServiceStats& previous
                   rate(now.commands_received, previous.commands_received));
   line += fmt::format(" loop_p50_ms={:.3f} loop_p99_ms={:.3f} loops={}", latency.p50_ms,
                       latency.p99_ms, latency.count);
+  line +=
+      fmt::format(" batches in={} out={}", now.command_batches_received, now.kpi_batches_published);
   line += " dropped";
   for (std::size_t r = 0; r < kDropReasons; ++r) {
     line += fmt::format(" {}={}", drop_reason_name(static_cast<DropReason>(r)),

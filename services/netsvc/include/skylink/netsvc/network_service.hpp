@@ -6,9 +6,11 @@
 //        active --deactivate()--> inactive --shutdown()--> finalized
 //
 //   configure   checks the configuration, builds the scenario's world, creates the
-//               participant and the two writers (registration_status, link_kpi)
-//   activate    starts the threads and creates the two readers (registration,
-//               speed_command): from now on registrations and commands are served
+//               participant and the three writers (registration_status, link_kpi,
+//               link_kpi_batch)
+//   activate    starts the threads and creates the three readers (registration,
+//               speed_command, speed_command_batch): from now on registrations and commands
+//               are served
 //   deactivate  stops taking registrations (REASON_SHUTTING_DOWN) and commands, finishes the
 //               segments in flight (realtime: publishes their KPIs now), deletes the readers,
 //               stops the threads, disposes every instance and waits (bounded) for the agents

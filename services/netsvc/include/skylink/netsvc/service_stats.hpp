@@ -25,15 +25,23 @@ inline bool is_live(UavState state) {
 //   bad_speed      not a speed of the set within 1e-9, or not feasible from the current speed
 //   wrong_writer   not from the participant that registered the UAV
 //   shutting_down  the service is stopping and flies no new segment
+// and, for the entries of a SpeedCommandBatch (batch.idl; the other entries are served):
+//   batch_duplicate  the uav_id comes more than once in the sample: all its entries
+//   batch_bound      an entry past MAX_BATCH_UAVS
+//   wrong_batch      the UAV was not registered in this batch (another batch_id, or the
+//                    per-UAV topics), or the sample's batch_id is 0
 enum class DropReason : std::uint8_t {
   unknown,
   done,
   wrong_segment,
   bad_speed,
   wrong_writer,
-  shutting_down
+  shutting_down,
+  batch_duplicate,
+  batch_bound,
+  wrong_batch
 };
-inline constexpr std::size_t kDropReasons = 6;
+inline constexpr std::size_t kDropReasons = 9;
 const char* drop_reason_name(DropReason reason);
 
 inline constexpr std::size_t kReasonCodes =
@@ -50,7 +58,9 @@ struct ServiceStats {
   std::uint64_t commands_received = 0;
   std::uint64_t commands_accepted = 0;
   std::array<std::uint64_t, kDropReasons> commands_dropped{};
-  std::uint64_t kpis_published = 0;
+  std::uint64_t kpis_published = 0;            // per-UAV samples, and entries of batch samples
+  std::uint64_t command_batches_received = 0;  // valid SpeedCommandBatch samples
+  std::uint64_t kpi_batches_published = 0;     // LinkKpiBatch samples written
   // Rejections not written: the registering participant held its maximum of answers that are
   // not a UAV's own (StoreLimits::max_loose_answers_per_participant).
   std::uint64_t answers_withheld = 0;
@@ -79,10 +89,12 @@ struct LatencySummary {
 // The periodic one-line summary:
 //   "uavs registered=.. flying=.. done=.. failed=.. expired=.. (since start: done=..
 //    expired=.. failed=..) kpi/s=.. cmd/s=.. loop_p50_ms=.. loop_p99_ms=.. loops=..
-//    dropped unknown=.. done=.. wrong_segment=.. bad_speed=.. wrong_writer=.. shutting_down=.."
+//    batches in=.. out=.. dropped unknown=.. done=.. wrong_segment=.. bad_speed=..
+//    wrong_writer=.. shutting_down=.. batch_duplicate=.. batch_bound=.. wrong_batch=.."
 // UAVs by state are those the service holds now (finished ones until their linger ends).
 // Rates and latencies are over the period (`period_s`, deltas `previous` -> `now`); drop
-// counts are totals since start.
+// counts and batch sample counts (in: SpeedCommandBatch taken, out: LinkKpiBatch written)
+// are totals since start.
 std::string format_summary(const ServiceStats& now, const ServiceStats& previous, double period_s,
                            const LatencySummary& latency);
 
