@@ -1,5 +1,7 @@
 #include "skylink/agent/agent_app.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -24,6 +26,15 @@ FieldErrors check_args(const AgentArgs& args) {
     errors.push_back({"--domain", std::to_string(args.domain), "0..232 (default port mapping)"});
   }
   if (args.out.empty()) errors.push_back({"--out", "", "an output folder"});
+  if (args.delivery != "per-uav" && args.delivery != "batch") {
+    errors.push_back({"--delivery", args.delivery, "per-uav or batch"});
+  }
+  if (args.batch_id && args.delivery != "batch") {
+    errors.push_back({"--batch-id", std::to_string(*args.batch_id), "only with --delivery batch"});
+  }
+  if (args.batch_id && *args.batch_id == 0) {
+    errors.push_back({"--batch-id", "0", "1..4294967295 (0 is the per-UAV topics)"});
+  }
   return errors;
 }
 
@@ -66,8 +77,13 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
   config.participant.name = args.identity;
   config.participant.security = security.config;
   config.timeout_s = args.timeout_s;
+  config.batch_id = args.delivery == "batch" ? effective_batch_id(args) : 0;
 
   agent_logger()->info("{}", security_summary(security, config.participant.domain_id));
+  if (config.batch_id != 0) {
+    agent_logger()->info("uavs={}: batched delivery, batch_id={}", format_uav_ids(config.uav_ids),
+                         config.batch_id);
+  }
   FleetAgent fleet(profile, config);
   if (on_fleet) on_fleet(&fleet);
   struct Release {  // on_fleet(nullptr) on every way out
@@ -124,6 +140,11 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
 
 }  // namespace
 
+std::uint32_t effective_batch_id(const AgentArgs& args) {
+  if (args.batch_id) return *args.batch_id;
+  return static_cast<std::uint32_t>(::getpid());
+}
+
 void add_agent_options(CLI::App& app, AgentArgs& a) {
   app.add_option("--uavs", a.uavs, "UAV ids this process hosts: 1-500 or 1-10,20,30-40")
       ->required();
@@ -156,6 +177,13 @@ void add_agent_options(CLI::App& app, AgentArgs& a) {
                  "Give a UAV up after this long without a word from the service")
       ->capture_default_str();
   app.add_flag("--progress", a.progress, "Live one-line progress on stderr");
+  app.add_option("--delivery", a.delivery,
+                 "per-uav: one KPI and one command sample per UAV and segment; batch: one "
+                 "sample per round for all of this process's UAVs (docs/dds.md)")
+      ->capture_default_str();
+  app.add_option("--batch-id", a.batch_id,
+                 "With --delivery batch: the batch_id the UAVs register with, 1..4294967295 "
+                 "(default: the process id)");
 }
 
 int run_agent(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet) {

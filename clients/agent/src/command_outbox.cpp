@@ -15,6 +15,20 @@ void CommandOutbox::post(msg::SpeedCommand command) {
   cv_.notify_one();
 }
 
+void CommandOutbox::post_all(std::vector<msg::SpeedCommand> commands) {
+  if (commands.empty()) return;
+  {
+    const std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    if (queue_.empty()) {
+      queue_.swap(commands);
+    } else {
+      queue_.insert(queue_.end(), commands.begin(), commands.end());
+    }
+  }
+  cv_.notify_one();
+}
+
 void CommandOutbox::stop() {
   {
     const std::lock_guard lock(mutex_);
@@ -35,7 +49,7 @@ void CommandOutbox::run() {
       batch.swap(queue_);
     }
     // Outside the lock: the listeners keep queueing while this batch goes out.
-    for (const msg::SpeedCommand& command : batch) send_(command);
+    send_(batch);
     batch.clear();
   }
 }

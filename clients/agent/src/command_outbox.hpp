@@ -18,8 +18,9 @@ namespace skylink::agent {
 
 class CommandOutbox {
  public:
-  // Writes one command and deals with a failed write itself.
-  using Send = std::function<void(const msg::SpeedCommand&)>;
+  // Writes the commands taken at once (one sample each, or batches of them) and deals with a
+  // failed write itself.
+  using Send = std::function<void(const std::vector<msg::SpeedCommand>&)>;
 
   explicit CommandOutbox(Send send);
   ~CommandOutbox() { stop(); }
@@ -28,6 +29,8 @@ class CommandOutbox {
 
   // Queues a command for the sender thread; dropped once stop() has begun.
   void post(msg::SpeedCommand command);
+  // Queues several, so that the sender takes them together.
+  void post_all(std::vector<msg::SpeedCommand> commands);
   // Writes what is queued, then joins the sender. Idempotent.
   void stop();
 

@@ -10,7 +10,7 @@ msg::SpeedCommand to_command(std::uint32_t uav_id, const SpeedChoice& choice) {
 }
 
 msg::Registration make_registration(const AgentProfile& profile, std::uint32_t uav_id,
-                                    std::uint64_t rd_seed) {
+                                    std::uint64_t rd_seed, std::uint32_t batch_id) {
   dds::UavRegistration r;
   r.uav_id = uav_id;
   r.uav = profile.scenario.uav;
@@ -18,7 +18,9 @@ msg::Registration make_registration(const AgentProfile& profile, std::uint32_t u
   r.mission.seed = rd_seed;
   r.prb_uav = profile.scenario.link.prb_uav;
   r.target_rate_bps = profile.scenario.link.target_rate_bps;
-  return dds::to_dds(r);
+  msg::Registration sample = dds::to_dds(r);
+  sample.batch_id(batch_id);
+  return sample;
 }
 
 }  // namespace skylink::agent

@@ -64,8 +64,8 @@ void FleetAgent::start() {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(ramp * share));
       if (m.stop_requested) break;
     }
-    msg::Registration registration =
-        make_registration(m.profile, slot->agent.uav_id(), slot->agent.rd_seed());
+    msg::Registration registration = make_registration(m.profile, slot->agent.uav_id(),
+                                                       slot->agent.rd_seed(), m.config.batch_id);
     {
       const std::lock_guard lock(slot->mutex);
       slot->registered_at_s = now_source_s();
@@ -192,6 +192,9 @@ FleetCounters FleetAgent::counters() const {
   c.status_impostor = m.status_impostor;
   c.kpi_impostor = m.kpi_impostor;
   c.restarts_held = m.restarts_held;
+  c.kpi_batches = m.kpi_batches;
+  c.kpi_batches_foreign = m.kpi_batches_foreign;
+  c.command_batches = m.command_batches;
   return c;
 }
 

@@ -67,15 +67,20 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   auto& status_topic = participant->create_filtered_topic(
       dds::TopicId::registration_status, std::string(dds::kRegistrationStatusTopic) + "/agent",
       status_filter.expression, status_filter.parameters, status_filter.filter_class);
-  auto& kpi_topic = participant->create_filtered_topic(
-      dds::TopicId::link_kpi, std::string(dds::kLinkKpiTopic) + "/agent", filter.expression,
-      filter.parameters, filter.filter_class);
+  own_prefix = participant->domain_participant().guid().guidPrefix;
 
   dds::ReaderOptions status_options;
   status_options.listener = &status_listener;
   status_options.filtered_topic = &status_topic;
   status_reader = &participant->create_reader(dds::TopicId::registration_status, status_options);
 
+  if (config.batch_id != 0) {
+    create_batch_endpoints();
+    return;
+  }
+  auto& kpi_topic = participant->create_filtered_topic(
+      dds::TopicId::link_kpi, std::string(dds::kLinkKpiTopic) + "/agent", filter.expression,
+      filter.parameters, filter.filter_class);
   dds::ReaderOptions kpi_options;
   kpi_options.listener = &kpi_listener;
   kpi_options.filtered_topic = &kpi_topic;
@@ -89,7 +94,31 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
                         filter.expression);
 }
 
-void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
+// The batch reader selects the batch_id with the uav_id filter class (a batch type's first
+// member is its batch_id); the owner prefix is checked on each sample (take_kpi_batches).
+// The command batch writer's matches tell which participants read our commands, as the
+// per-UAV command writer's do.
+void FleetAgent::Impl::create_batch_endpoints() {
+  const std::string id = std::to_string(config.batch_id);
+  auto& batch_topic = participant->create_filtered_topic(
+      dds::TopicId::link_kpi_batch, std::string(dds::kLinkKpiBatchTopic) + "/agent",
+      dds::kUavIdFilterExpression, {id}, dds::kUavIdFilterClass);
+  dds::ReaderOptions batch_options;
+  batch_options.listener = &kpi_batch_listener;
+  batch_options.filtered_topic = &batch_topic;
+  kpi_batch_reader = &participant->create_reader(dds::TopicId::link_kpi_batch, batch_options);
+
+  dds::WriterOptions command_options;
+  command_options.listener = &command_listener;
+  command_options.mask = fdds::StatusMask::publication_matched();
+  command_batch_writer =
+      &participant->create_writer(dds::TopicId::speed_command_batch, command_options);
+  agent_logger()->debug("uavs={}: batched delivery, batch_id={}", format_uav_ids(config.uav_ids),
+                        config.batch_id);
+}
+
+void FleetAgent::Impl::complete(Slot& slot, const Pending& pending,
+                                std::vector<msg::SpeedCommand>* gathered) {
   const std::uint32_t uav = slot.agent.uav_id();
   if (pending.command) {
     msg::SpeedCommand command = to_command(uav, *pending.command);
@@ -98,7 +127,11 @@ void FleetAgent::Impl::complete(Slot& slot, const Pending& pending) {
       slot.command_segment = command.segment_index();
       slot.command_written = Clock::now();
     }
-    outbox.post(std::move(command));
+    if (gathered != nullptr) {
+      gathered->push_back(std::move(command));
+    } else {
+      outbox.post(std::move(command));
+    }
   }
   if (pending.dispose) {
     msg::Registration key;
@@ -133,57 +166,111 @@ void FleetAgent::Impl::write_command(const msg::SpeedCommand& command) {
   });
 }
 
+// In the outbox's sender thread: everything queued, in samples of at most MAX_BATCH_UAVS.
+// A failed write fails the UAVs of that sample.
+void FleetAgent::Impl::write_command_batches(const std::vector<msg::SpeedCommand>& queued) {
+  for (std::size_t first = 0; first < queued.size(); first += msg::MAX_BATCH_UAVS) {
+    const std::size_t last = std::min<std::size_t>(queued.size(), first + msg::MAX_BATCH_UAVS);
+    msg::SpeedCommandBatch sample;
+    sample.batch_id(config.batch_id);
+    sample.round(++command_round);
+    sample.commands().assign(queued.begin() + static_cast<std::ptrdiff_t>(first),
+                             queued.begin() + static_cast<std::ptrdiff_t>(last));
+    const ReturnCode rc = command_batch_writer->write(&sample, fdds::HANDLE_NIL);
+    if (rc == ReturnCode::RETCODE_OK) {
+      ++command_batches;
+      commands += last - first;
+      continue;
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      Slot* slot = find(queued[i].uav_id());
+      if (slot == nullptr) continue;
+      with_slot(*slot, [&](Pending&) {
+        slot->agent.fail(FailureKind::internal, "writing the SpeedCommandBatch of segment " +
+                                                    std::to_string(queued[i].segment_index()) +
+                                                    ": " + dds::return_code_name(rc));
+      });
+    }
+  }
+}
+
 // --- the listeners ------------------------------------------------------------------------
 
 void FleetAgent::Impl::take_kpis(fdds::DataReader& reader) {
-  dds::take_all<msg::LinkKpi>(
-      reader, [&](const msg::LinkKpi& sample, const fdds::SampleInfo& info) {
-        if (stopping) return;
-        // Disposals carry no data and tell nothing: an expiry comes as an EXPIRED status, which
-        // is data (a DDS-SQL filtered reader never even gets disposes; the uav_id class passes
-        // them).
-        if (!info.valid_data) return;
-        ++kpi_samples;
-        Slot* slot = find(sample.uav_id());
-        if (slot == nullptr) {
-          ++kpi_foreign;
+  dds::take_all<msg::LinkKpi>(reader,
+                              [&](const msg::LinkKpi& sample, const fdds::SampleInfo& info) {
+                                if (stopping) return;
+                                // Disposals carry no data and tell nothing: an expiry comes as an
+                                // EXPIRED status, which is data (a DDS-SQL filtered reader never
+                                // even gets disposes; the uav_id class passes them).
+                                if (!info.valid_data) return;
+                                handle_kpi(sample, dds::writer_guid(info), nullptr);
+                              });
+}
+
+void FleetAgent::Impl::take_kpi_batches(fdds::DataReader& reader) {
+  std::vector<msg::SpeedCommand> gathered;
+  dds::take_all<msg::LinkKpiBatch>(
+      reader, [&](const msg::LinkKpiBatch& sample, const fdds::SampleInfo& info) {
+        if (stopping || !info.valid_data) return;  // a disposed batch tells nothing (take_kpis)
+        // The filter passes every batch of our batch_id; only our participant's is ours.
+        if (!std::equal(sample.owner_prefix().begin(), sample.owner_prefix().end(),
+                        std::begin(own_prefix.value)) ||
+            sample.batch_id() != config.batch_id) {
+          ++kpi_batches_foreign;
           return;
         }
-        with_slot(*slot, [&](Pending& pending) {
-          // Only the service that accepted the flight speaks for it: a KPI from any other
-          // participant (a forged one) is not acted on and does not count as heard.
-          if (slot->accepted_once &&
-              !dds::same_participant(dds::writer_guid(info), slot->status_writer)) {
-            ++kpi_impostor;
-            return;
-          }
-          slot->last_heard = Clock::now();
-          if (config.on_loop && slot->command_written != Clock::time_point{} &&
-              slot->command_segment == sample.segment_index()) {
-            config.on_loop(sample, slot->last_heard - slot->command_written);
-            slot->command_written = Clock::time_point{};
-          }
-          switch (slot->agent.on_kpi(sample)) {
-            case KpiOutcome::command:
-              pending.command = slot->agent.next_command();
-              break;
-            case KpiOutcome::done: {
-              const MissionSummary& s = slot->agent.run().summary;
-              agent_logger()->debug(
-                  "uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s "
-                  "HO={}",
-                  slot->agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W,
-                  s.disconnected_s, s.handovers);
-              break;
-            }
-            case KpiOutcome::ignored:
-              ++kpi_ignored;
-              break;
-            case KpiOutcome::failed:
-              break;
-          }
-        });
+        ++kpi_batches;
+        const dds::WriterGuid writer = dds::writer_guid(info);
+        for (const msg::LinkKpi& kpi : sample.kpis()) handle_kpi(kpi, writer, &gathered);
       });
+  outbox.post_all(std::move(gathered));
+}
+
+void FleetAgent::Impl::handle_kpi(const msg::LinkKpi& sample, const dds::WriterGuid& writer,
+                                  std::vector<msg::SpeedCommand>* gathered) {
+  ++kpi_samples;
+  Slot* slot = find(sample.uav_id());
+  if (slot == nullptr) {
+    ++kpi_foreign;
+    return;
+  }
+  with_slot(
+      *slot,
+      [&](Pending& pending) {
+        // Only the service that accepted the flight speaks for it: a KPI from any other
+        // participant (a forged one) is not acted on and does not count as heard.
+        if (slot->accepted_once && !dds::same_participant(writer, slot->status_writer)) {
+          ++kpi_impostor;
+          return;
+        }
+        slot->last_heard = Clock::now();
+        if (config.on_loop && slot->command_written != Clock::time_point{} &&
+            slot->command_segment == sample.segment_index()) {
+          config.on_loop(sample, slot->last_heard - slot->command_written);
+          slot->command_written = Clock::time_point{};
+        }
+        switch (slot->agent.on_kpi(sample)) {
+          case KpiOutcome::command:
+            pending.command = slot->agent.next_command();
+            break;
+          case KpiOutcome::done: {
+            const MissionSummary& s = slot->agent.run().summary;
+            agent_logger()->debug(
+                "uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s "
+                "HO={}",
+                slot->agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W, s.disconnected_s,
+                s.handovers);
+            break;
+          }
+          case KpiOutcome::ignored:
+            ++kpi_ignored;
+            break;
+          case KpiOutcome::failed:
+            break;
+        }
+      },
+      gathered);
 }
 
 void FleetAgent::Impl::take_statuses(fdds::DataReader& reader) {

@@ -16,10 +16,12 @@
 #include <optional>
 #include <set>
 #include <unordered_map>
+#include <vector>
 
 #include "command_outbox.hpp"
 #include "skylink/agent/fleet_agent.hpp"
 #include "skylink/agent/uav_agent.hpp"
+#include "skylink/batch.h"
 #include "skylink/dds/writer_identity.hpp"
 
 namespace skylink::agent {
@@ -93,12 +95,20 @@ struct FleetAgent::Impl {
     bool dispose = false;  // withdraw its registration
   };
   // Runs step(pending) under the slot's lock, notes a transition to done/failed, then writes.
+  // With `gathered`, a command is added there for the caller to post (a batch take).
   template <class Step>
-  void with_slot(Slot& slot, Step&& step);
-  void complete(Slot& slot, const Pending& pending);
+  void with_slot(Slot& slot, Step&& step, std::vector<msg::SpeedCommand>* gathered = nullptr);
+  void complete(Slot& slot, const Pending& pending, std::vector<msg::SpeedCommand>* gathered);
   void write_command(const msg::SpeedCommand& command);
+  // Batched delivery: SpeedCommandBatch samples of at most MAX_BATCH_UAVS commands each.
+  void write_command_batches(const std::vector<msg::SpeedCommand>& queued);
+  void create_batch_endpoints();
 
   void take_kpis(fdds::DataReader& reader);
+  void take_kpi_batches(fdds::DataReader& reader);
+  // One KPI from `writer`, per-UAV or from a batch.
+  void handle_kpi(const msg::LinkKpi& sample, const dds::WriterGuid& writer,
+                  std::vector<msg::SpeedCommand>* gathered);
   void take_statuses(fdds::DataReader& reader);
   void on_command_reader_matched(const fdds::PublicationMatchedStatus& status);
   void on_registration_reader_matched(const fdds::PublicationMatchedStatus& status);
@@ -124,6 +134,11 @@ struct FleetAgent::Impl {
   struct KpiListener : fdds::DataReaderListener {
     explicit KpiListener(Impl& i) : impl(i) {}
     void on_data_available(fdds::DataReader* reader) override { impl.take_kpis(*reader); }
+    Impl& impl;
+  };
+  struct KpiBatchListener : fdds::DataReaderListener {
+    explicit KpiBatchListener(Impl& i) : impl(i) {}
+    void on_data_available(fdds::DataReader* reader) override { impl.take_kpi_batches(*reader); }
     Impl& impl;
   };
   struct StatusListener : fdds::DataReaderListener {
@@ -159,7 +174,9 @@ struct FleetAgent::Impl {
 
   std::atomic<std::uint64_t> kpi_samples{0}, kpi_foreign{0}, kpi_ignored{0}, status_samples{0},
       status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0}, status_not_ours{0},
-      status_impostor{0}, kpi_impostor{0}, restarts_held{0};
+      status_impostor{0}, kpi_impostor{0}, restarts_held{0}, kpi_batches{0}, kpi_batches_foreign{0},
+      command_batches{0};
+  std::uint32_t command_round = 0;  // SpeedCommandBatch::round; the sender thread's
   std::atomic<std::size_t> held_restarts{0};
   std::atomic<std::size_t> held_answers{0};
   std::atomic<std::size_t> terminal{0};
@@ -179,9 +196,16 @@ struct FleetAgent::Impl {
   std::set<dds::WriterGuid> matched_status_writers;         // services answering registrations
 
   // Every SpeedCommand goes out through it; alive whenever a listener can run.
-  CommandOutbox outbox{[this](const msg::SpeedCommand& c) { write_command(c); }};
+  CommandOutbox outbox{[this](const std::vector<msg::SpeedCommand>& queued) {
+    if (config.batch_id != 0) {
+      write_command_batches(queued);
+      return;
+    }
+    for (const msg::SpeedCommand& c : queued) write_command(c);
+  }};
 
   KpiListener kpi_listener{*this};
+  KpiBatchListener kpi_batch_listener{*this};
   StatusListener status_listener{*this};
   CommandListener command_listener{*this};
   RegistrationListener registration_listener{*this};
@@ -191,12 +215,16 @@ struct FleetAgent::Impl {
   fdds::DataReader* status_reader = nullptr;
   fdds::DataWriter* command_writer = nullptr;
   fdds::DataWriter* registration_writer = nullptr;
+  fdds::DataReader* kpi_batch_reader = nullptr;      // batched delivery, else null
+  fdds::DataWriter* command_batch_writer = nullptr;  // batched delivery, else null
+  rtps::GuidPrefix_t own_prefix;  // the participant's: a batch of ours carries it
   // The registration writer's GUID: the key of every status that answers this process.
   dds::WriterGuid registration_writer_guid;
 };
 
 template <class Step>
-void FleetAgent::Impl::with_slot(Slot& slot, Step&& step) {
+void FleetAgent::Impl::with_slot(Slot& slot, Step&& step,
+                                 std::vector<msg::SpeedCommand>* gathered) {
   Pending pending;
   {
     const std::lock_guard lock(slot.mutex);
@@ -211,7 +239,7 @@ void FleetAgent::Impl::with_slot(Slot& slot, Step&& step) {
       pending.command.reset();
     }
   }
-  complete(slot, pending);
+  complete(slot, pending, gathered);
 }
 
 }  // namespace skylink::agent

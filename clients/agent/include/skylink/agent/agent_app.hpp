@@ -39,7 +39,15 @@ struct AgentArgs {
   std::string out;
   double timeout_s = 60.0;
   bool progress = false;
+  // "per-uav" (the keyed per-UAV topics) or "batch" (docs/dds.md, "Batched delivery").
+  std::string delivery = "per-uav";
+  std::optional<std::uint32_t> batch_id;  // batch only; default: the process id
 };
+
+// The batch_id of a batch agent: --batch-id, else the process id (never 0, and unique among
+// the processes of one host; agents on several hosts may share an id, their participants
+// still keep their batches apart).
+std::uint32_t effective_batch_id(const AgentArgs& args);
 
 void add_agent_options(CLI::App& app, AgentArgs& args);
 

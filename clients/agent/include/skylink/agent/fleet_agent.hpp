@@ -1,8 +1,14 @@
 // The DDS host of one agent process: one participant, one content-filtered reader on
 // link_kpi and one on registration_status for all of the process's UAVs (option B of
 // docs/dds.md), dispatching each sample by uav_id to that UAV's UavAgent, one registration
-// writer and one speed-command writer. Commands are written from the KPI listener, so a
-// lock-step round trip never waits for another thread.
+// writer and one speed-command writer. Commands are queued from the KPI listener for one
+// sender thread (command_outbox.hpp).
+//
+// Batched delivery (FleetConfig::batch_id != 0, docs/dds.md "Batched delivery"): every UAV
+// registers with the batch_id; the KPIs come as LinkKpiBatch samples on a reader filtered on
+// the batch_id (a batch of another participant is ignored, counted), each KPI goes to its
+// UAV's learner exactly as a per-UAV one, and the commands ready in one take leave as one
+// SpeedCommandBatch (several past MAX_BATCH_UAVS).
 //
 //   FleetAgent fleet(profile, config);  // entities created, nothing written
 //   fleet.start();                      // every UAV's Registration
@@ -31,6 +37,8 @@ struct FleetConfig {
   double timeout_s = 60.0;
   // start() spreads the registrations evenly over this many seconds (0 = all at once).
   double registration_ramp_s = 0.0;
+  // 0: the per-UAV topics. Else batched delivery under this id (Registration::batch_id).
+  std::uint32_t batch_id = 0;
   // Called from the KPI listener for each KPI that answers a command of this process, with
   // the time from just before the command's write to the KPI's take (the agent's view of a
   // lock-step loop: transport both ways plus the service's queue and computation) and the
@@ -60,6 +68,10 @@ struct FleetCounters {
   std::uint64_t kpi_impostor = 0;     // KPIs from other than the service that accepted the UAV
   std::uint64_t restarts_held = 0;    // acceptances from a second service, held while the first
                                       // one's status writer is still matched
+  // Batched delivery (kpi_samples above counts the KPIs in the batches):
+  std::uint64_t kpi_batches = 0;          // valid LinkKpiBatch samples of this process's batch
+  std::uint64_t kpi_batches_foreign = 0;  // ... of another participant's batch of the same id
+  std::uint64_t command_batches = 0;      // SpeedCommandBatch samples written
 };
 
 struct UavResult {
