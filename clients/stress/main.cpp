@@ -43,6 +43,10 @@ void add_options(CLI::App& app, skylink::stress::StressOptions& o, std::int64_t&
                  "The service's command deadline, s: dying agents' UAVs expire after it")
       ->capture_default_str();
   app.add_option("--out", o.out, "Output folder")->capture_default_str();
+  app.add_option("--delivery", o.delivery,
+                 "How the healthy agent processes talk to the service: per-uav (a KPI and a "
+                 "command sample per UAV and segment) or batch (one sample per process and round)")
+      ->capture_default_str();
   app.add_flag("--plot", o.plot, "Throughput and latency over time as stress.png (gnuplot)");
   app.add_option("--config", o.config, "Scenario YAML (default: the paper's scenario)");
   app.add_option("--service", o.service_bin,

@@ -81,6 +81,8 @@ std::vector<std::string> worker_argv(const StressOptions& o, const std::string& 
                                 std::to_string(o.domain),
                                 "--first-uav-id",
                                 std::to_string(o.first_uav_id),
+                                "--delivery",
+                                o.delivery,
                                 "--out",
                                 o.out};
   if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});

@@ -73,6 +73,8 @@ int run_healthy_worker(const StressOptions& o, std::chrono::steady_clock::time_p
   config.participant.security = stress_agent_security(o);
   config.participant.name = fmt::format("skylink-stress-agents-{}", o.worker_index);
   config.registration_ramp_s = o.ramp_s;
+  // Batched: one batch per agent process, its id the process's index + 1 (0 is per-UAV).
+  if (o.delivery == "batch") config.batch_id = static_cast<std::uint32_t>(o.worker_index) + 1;
   // Longer than any honest wait: a UAV that times out lost a KPI (or its registration).
   config.timeout_s = std::max(30.0, 4.0 * o.command_deadline_s);
   LoopLog loops(run_start);

@@ -28,6 +28,8 @@ FieldErrors validate_stress_options(const StressOptions& o) {
         "--faulty-pct", text(o.faulty_pct), "[0, 100] %");
   check(e, o.clock == "lockstep" || o.clock == "realtime", "--clock", o.clock,
         "lockstep or realtime");
+  check(e, o.delivery == "per-uav" || o.delivery == "batch", "--delivery", o.delivery,
+        "per-uav or batch");
   check(e, std::isfinite(o.time_scale) && o.time_scale > 0.0 && o.time_scale <= 1e6, "--time-scale",
         text(o.time_scale), "(0, 1e6]");
   check(e, std::isfinite(o.ramp_s) && o.ramp_s >= 0.0 && o.ramp_s <= 3600.0, "--ramp-s",

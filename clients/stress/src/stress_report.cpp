@@ -217,9 +217,9 @@ StressReport build_report(const StressOptions& o, const std::vector<WorkerResult
 std::string format_report(const StressReport& r) {
   const StressOptions& o = r.options;
   std::string t;
-  t += fmt::format("skylink-stress: {} UAVs ({} healthy over {} processes, {} faulty), {}{}\n",
+  t += fmt::format("skylink-stress: {} UAVs ({} healthy over {} processes, {} faulty), {}{}, {}\n",
                    o.uavs, r.healthy.uavs, o.procs, r.faulty.uavs, o.clock,
-                   o.clock == "realtime" ? fmt::format(" x{}", o.time_scale) : "");
+                   o.clock == "realtime" ? fmt::format(" x{}", o.time_scale) : "", o.delivery);
   t += fmt::format("  registrations  accepted {}  rejected {}  unanswered {}\n",
                    r.healthy.accepted + r.faulty.accepted, r.healthy.rejected + r.faulty.rejected,
                    r.healthy.unanswered + r.faulty.unanswered);
@@ -273,6 +273,7 @@ bool write_report_files(const StressReport& r, const std::string& out, bool plot
                   {"procs", o.procs},
                   {"faulty_pct", o.faulty_pct},
                   {"clock", o.clock},
+                  {"delivery", o.delivery},
                   {"time_scale", o.time_scale},
                   {"ramp_s", o.ramp_s},
                   {"duration_s", o.duration_s},

@@ -32,6 +32,9 @@ struct StressOptions {
   std::uint32_t first_uav_id = 1;
   std::uint32_t shards = 1;  // skylink-netsvc processes, each serving a contiguous id range
   bool udp_only = false;     // UDPv4 only, no shared memory: the service(s) and the agents
+  // How the healthy agent processes take their KPIs and send their commands: per-uav (the
+  // keyed per-UAV topics) or batch (one sample per process and round, docs/dds.md).
+  std::string delivery = "per-uav";
   // DDS Security: a scripts/make-pki.sh folder; the service(s) use its identity netsvc, the
   // agent processes its identity stress. "" = security off.
   std::string security_dir;
