@@ -21,6 +21,8 @@ skylink_add_e2e_test(agent_sigkill agent_sigkill.sh)
 skylink_add_e2e_test(service_restart service_restart.sh)
 # SIGTERM / SIGINT stop the service cleanly; a second signal during the stop ends it at once.
 skylink_add_e2e_test(netsvc_signals netsvc_signals.sh)
+# Batched delivery (docs/dds.md): per-UAV, batched and mixed fleets fly bit-identical missions.
+skylink_add_e2e_test(batch_delivery batch_delivery.sh)
 
 # A hostile DDS peer (hostile_peer.cpp), built from the IDL and the public Fast DDS API only,
 # not from skylink_dds: what an attacker on another stack has. Test-only, never installed.
@@ -30,7 +32,8 @@ set_target_properties(skylink-hostile-peer PROPERTIES CXX_STANDARD 17 CXX_STANDA
 # Each attack against a fleet of 20 UAVs (hostile_lib.sh): the fleet flies exactly as without
 # it, at most 3x slower, and a UAV registered after it still flies. The peer's path is the
 # scripts' third argument.
-foreach(case front_run_copy front_run_invalid forge_status forge_kpi flood flood_table squat)
+foreach(case front_run_copy front_run_invalid forge_status forge_kpi flood flood_table squat
+             batch_steer)
   skylink_add_e2e_test(hostile_${case} hostile_${case}.sh $<TARGET_FILE:skylink-hostile-peer>)
 endforeach()
 

@@ -17,6 +17,10 @@ E2E_PIDS=()
 E2E_LAST_PID=""
 E2E_TMP=""
 E2E_POLL_S=0.1
+# The end of a service summary that dropped no command, for any reason (service_stats.hpp).
+# shellcheck disable=SC2034  # used by the scripts that source this file
+E2E_NO_DROPS='dropped unknown=0 done=0 wrong_segment=0 bad_speed=0 wrong_writer=0 '
+E2E_NO_DROPS+='shutting_down=0 batch_duplicate=0 batch_bound=0 wrong_batch=0$'
 
 e2e_init() {
   E2E_NAME=$1

@@ -19,8 +19,7 @@ grep -qE "uavs=1-$uavs policy=ucb: done=$uavs failed=0;" "$E2E_TMP/agent.log" ||
 e2e_alive "$svc" || e2e_fail "the service died while the agent flew"
 e2e_stop_service "$svc" netsvc
 e2e_expect_totals netsvc "$uavs" 0 0
-e2e_last_summary netsvc | grep -qE \
-  'dropped unknown=0 done=0 wrong_segment=0 bad_speed=0 wrong_writer=0 shutting_down=0$' ||
+e2e_last_summary netsvc | grep -qE "$E2E_NO_DROPS" ||
   e2e_fail "the service dropped commands: $(e2e_last_summary netsvc)"
 if grep -E '\] \[(error|critical)\]' "$E2E_TMP/netsvc.log"; then
   e2e_fail "the service logged errors"

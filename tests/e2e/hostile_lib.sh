@@ -19,7 +19,8 @@
 #   hostile_init <name> <domain offset> <skylink-netsvc> <skylink-agent> <skylink-hostile-peer>
 #   check_attack() { hostile_expect_action <kind> <eq|ge|le> <count>; ...; }
 #   hostile_case <peer flags...>
-# HOSTILE_SERVICE_FLAGS (an array) adds flags to the service's command line.
+# HOSTILE_SERVICE_FLAGS (an array) adds flags to the service's command line,
+# HOSTILE_AGENT_FLAGS (an array) to every agent's (e.g. batched delivery).
 
 # shellcheck source-path=SCRIPTDIR source=e2e_lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh"
@@ -29,6 +30,7 @@ readonly HOSTILE_FRESH_ID=41  # after the reference (1-20) and the attacked flee
 readonly HOSTILE_SLOWDOWN_MAX=3
 readonly HOSTILE_SLACK_MS=1500
 HOSTILE_SERVICE_FLAGS=()
+HOSTILE_AGENT_FLAGS=()
 HOSTILE_WALL_MS=0
 
 hostile_init() {
@@ -49,7 +51,8 @@ hostile_fly() {
   local log=$1 uavs=$2 started_ms
   shift 2
   started_ms=$(hostile_now_ms)
-  e2e_start_agent "$log" "$uavs" --seed-base 1 --policy ucb --timeout-s 30 "$@"
+  e2e_start_agent "$log" "$uavs" --seed-base 1 --policy ucb --timeout-s 30 \
+    "${HOSTILE_AGENT_FLAGS[@]}" "$@"
   e2e_expect_exit "$E2E_LAST_PID" 60 0 "the agent ($log, uavs $uavs)"
   HOSTILE_WALL_MS=$(($(hostile_now_ms) - started_ms))
 }

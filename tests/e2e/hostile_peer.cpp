@@ -16,6 +16,8 @@
 //   listen        reads link_kpi and registration_status and counts the samples it hears
 //   steer         a SpeedCommand for each of the --count uav_ids from --first-id every
 //                 --period-ms, segment_index 0, 1, ... (one more every round), 10 m/s
+//   batch-steer   as steer, as one SpeedCommandBatch of --batch-id every --period-ms, which
+//                 also carries the first uav_id twice more and an id nobody registered
 // --security-dir DIR joins under DDS Security with the files of a scripts/make-pki.sh folder
 // (identity --security-identity, default agents-fleet), unchecked: a hostile peer may bring
 // any files, a foreign PKI's included.
@@ -68,6 +70,7 @@
 #include <utility>
 #include <vector>
 
+#include "skylink/batchPubSubTypes.h"
 #include "skylink/commandPubSubTypes.h"
 #include "skylink/kpiPubSubTypes.h"
 #include "skylink/registrationPubSubTypes.h"
@@ -81,6 +84,7 @@ using skylink::msg::LinkKpi;
 using skylink::msg::Registration;
 using skylink::msg::RegistrationStatus;
 using skylink::msg::SpeedCommand;
+using skylink::msg::SpeedCommandBatch;
 using Clock = std::chrono::steady_clock;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 using GuidOctets = std::array<std::uint8_t, 16>;
@@ -116,12 +120,22 @@ constexpr std::uint16_t kReasonExpired = 6;
 // steer: a speed of the scenario's set {1, 2, ..., 30} m/s (the service checks the writer
 // before the speed).
 constexpr double kSteerSpeed_mps = 10.0;
+// batch-steer: the id of its unknown entry, far above every fleet of the tests.
+constexpr std::uint32_t kUnknownId = 4000000000U;
 // Exit code when the permissions deny an endpoint.
 constexpr int kExitRefused = 5;
 
 // --- command line ----------------------------------------------------------------------------
 
-enum class Mode : std::uint8_t { front_run, forge_status, forge_kpi, flood, listen, steer };
+enum class Mode : std::uint8_t {
+  front_run,
+  forge_status,
+  forge_kpi,
+  flood,
+  listen,
+  steer,
+  batch_steer
+};
 
 const char* mode_name(Mode mode) {
   switch (mode) {
@@ -137,6 +151,8 @@ const char* mode_name(Mode mode) {
       return "listen";
     case Mode::steer:
       return "steer";
+    case Mode::batch_steer:
+      return "batch-steer";
   }
   return "?";
 }
@@ -149,6 +165,7 @@ struct Options {
   bool copy = false;            // front-run: copy the registration instead of breaking it
   std::uint32_t count = 0;      // flood, steer
   std::uint32_t first_id = 0;   // flood, steer
+  std::uint32_t batch_id = 0;   // batch-steer
   std::int64_t period_ms = 10;  // repeat period of front-run, forge-status, forge-kpi, steer
   std::string name = "skylink-hostile-peer";  // the participant name it announces
   std::string security_dir;                   // empty: no DDS Security
@@ -160,10 +177,12 @@ struct UsageError : std::runtime_error {
 };
 
 const char* const kUsage =
-    "usage: skylink-hostile-peer --mode front-run|forge-status|forge-kpi|flood|listen|steer\n"
+    "usage: skylink-hostile-peer --mode front-run|forge-status|forge-kpi|flood|listen|steer|\n"
+    "                                   batch-steer\n"
     "         --duration-s S [--domain N] [--partition P] [--period-ms P] [--name NAME]\n"
     "         [--security-dir DIR [--security-identity NAME]]\n"
-    "         front-run: [--copy]   flood, steer: --count N --first-id K\n";
+    "         front-run: [--copy]   flood, steer, batch-steer: --count N --first-id K\n"
+    "         batch-steer: --batch-id B\n";
 
 [[noreturn]] void bad_value(const std::string& flag, const std::string& text,
                             const std::string& allowed) {
@@ -197,10 +216,11 @@ double parse_duration_s(const std::string& flag, const std::string& text) {
 
 Mode parse_mode(const std::string& text) {
   for (const Mode mode : {Mode::front_run, Mode::forge_status, Mode::forge_kpi, Mode::flood,
-                          Mode::listen, Mode::steer}) {
+                          Mode::listen, Mode::steer, Mode::batch_steer}) {
     if (text == mode_name(mode)) return mode;
   }
-  bad_value("--mode", text, "front-run, forge-status, forge-kpi, flood, listen or steer");
+  bad_value("--mode", text,
+            "front-run, forge-status, forge-kpi, flood, listen, steer or batch-steer");
 }
 
 Options parse_options(int argc, char** argv) {
@@ -218,8 +238,9 @@ Options parse_options(int argc, char** argv) {
       continue;
     }
     static const std::set<std::string> kWithValue{
-        "--domain",   "--partition", "--mode", "--duration-s",   "--count",
-        "--first-id", "--period-ms", "--name", "--security-dir", "--security-identity"};
+        "--domain",       "--partition",         "--mode",      "--duration-s",
+        "--count",        "--first-id",          "--period-ms", "--name",
+        "--security-dir", "--security-identity", "--batch-id"};
     if (kWithValue.count(flag) == 0) throw UsageError("unknown option '" + flag + "'");
     if (i + 1 >= argc) throw UsageError(flag + ": missing value");
     const std::string value = argv[++i];
@@ -235,6 +256,9 @@ Options parse_options(int argc, char** argv) {
       o.count = static_cast<std::uint32_t>(parse_integer(flag, value, 1, kMaxFloodCount));
     } else if (flag == "--first-id") {
       o.first_id = static_cast<std::uint32_t>(
+          parse_integer(flag, value, 0, std::numeric_limits<std::uint32_t>::max()));
+    } else if (flag == "--batch-id") {
+      o.batch_id = static_cast<std::uint32_t>(
           parse_integer(flag, value, 0, std::numeric_limits<std::uint32_t>::max()));
     } else if (flag == "--period-ms") {
       o.period_ms = parse_integer(flag, value, 1, 10000);
@@ -256,7 +280,10 @@ Options parse_options(int argc, char** argv) {
   }
   if (given.count("--mode") == 0) throw UsageError("--mode: missing (required)");
   if (given.count("--duration-s") == 0) throw UsageError("--duration-s: missing (required)");
-  const bool ranged = o.mode == Mode::flood || o.mode == Mode::steer;
+  const bool ranged = o.mode == Mode::flood || o.mode == Mode::steer || o.mode == Mode::batch_steer;
+  if ((o.mode == Mode::batch_steer) != (given.count("--batch-id") > 0)) {
+    throw UsageError("--batch-id: with --mode batch-steer and only then");
+  }
   if (o.copy && o.mode != Mode::front_run) {
     throw UsageError(std::string("--copy: only with --mode front-run, not ") + mode_name(o.mode));
   }
@@ -266,7 +293,7 @@ Options parse_options(int argc, char** argv) {
                        ")");
     }
     if (!ranged && given.count(flag) > 0) {
-      throw UsageError(std::string(flag) + ": only with --mode flood or steer, not " +
+      throw UsageError(std::string(flag) + ": only with --mode flood, steer or batch-steer, not " +
                        mode_name(o.mode));
     }
   }
@@ -475,7 +502,7 @@ void apply_security(fdds::DomainParticipantQos& qos, const Options& options) {
   set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
-enum class TopicKind : std::uint8_t { registration, status, kpi, command };
+enum class TopicKind : std::uint8_t { registration, status, kpi, command, command_batch };
 
 class Peer {
  public:
@@ -495,6 +522,8 @@ class Peer {
                                                             "skylink/registration_status");
       add_topic<skylink::msg::LinkKpiPubSubType>(TopicKind::kpi, "skylink/link_kpi");
       add_topic<skylink::msg::SpeedCommandPubSubType>(TopicKind::command, "skylink/speed_command");
+      add_topic<skylink::msg::SpeedCommandBatchPubSubType>(TopicKind::command_batch,
+                                                           "skylink/speed_command_batch");
       fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
       fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
       if (!options.partition.empty()) {
@@ -978,6 +1007,53 @@ void steer(const Options& options, Clock::time_point end, Counters& counters) {
   peer.close();
 }
 
+// One SpeedCommandBatch a round for the fleet's ids, the first id twice more and an id nobody
+// registered: commands for UAVs of another participant, duplicates and an unknown UAV.
+void batch_steer(const Options& options, Clock::time_point end, Counters& counters) {
+  const std::uint32_t last_id = options.first_id + (options.count - 1);
+  Peer peer(options);
+  fdds::DataWriter& batches = peer.writer(TopicKind::command_batch, kCommandShape);
+  const bool matched = writer_matched(batches, end);
+  say("ready mode=batch-steer participant=" + text_of(peer.prefix()) +
+      " batch_id=" + std::to_string(options.batch_id) +
+      " uav_ids=" + std::to_string(options.first_id) + "-" + std::to_string(last_id) +
+      " service_command_batch_reader=" + (matched ? "matched" : "not matched"));
+  const auto period = std::chrono::milliseconds(options.period_ms);
+  std::uint32_t segment = 0;
+  auto next_round = Clock::now();
+  while (Clock::now() < end && !stopping()) {
+    if (Clock::now() >= next_round) {
+      SpeedCommandBatch batch;
+      batch.batch_id(options.batch_id);
+      batch.round(segment);
+      const auto add = [&](std::uint32_t id) {
+        SpeedCommand command;
+        command.uav_id(id);
+        command.segment_index(segment);
+        command.speed_mps(kSteerSpeed_mps);
+        batch.commands().push_back(command);
+      };
+      for (std::uint64_t id = options.first_id; id <= last_id; ++id) {
+        add(static_cast<std::uint32_t>(id));
+      }
+      add(options.first_id);
+      add(options.first_id);
+      add(kUnknownId);
+      const ReturnCode result = batches.write(&batch, fdds::HANDLE_NIL);
+      if (result == ReturnCode::RETCODE_OK) {
+        counters.add("batches_sent");
+      } else if (counters.add("write_errors") == 1) {
+        say("first write error: batch return code " + std::to_string(result()));
+      }
+      ++segment;
+      counters.add("rounds");
+      next_round = Clock::now() + period;
+    }
+    std::this_thread::sleep_until(std::min({next_round, end, Clock::now() + kStopPoll}));
+  }
+  peer.close();
+}
+
 // The action kinds a mode always reports, zero or not (answers come with their reason code).
 std::vector<std::string> action_kinds(const Options& options) {
   switch (options.mode) {
@@ -996,6 +1072,8 @@ std::vector<std::string> action_kinds(const Options& options) {
       return {"kpis_heard", "statuses_heard"};
     case Mode::steer:
       return {"commands_sent", "rounds", "write_errors"};
+    case Mode::batch_steer:
+      return {"batches_sent", "rounds", "write_errors"};
   }
   return {};
 }
@@ -1034,6 +1112,9 @@ int main(int argc, char** argv) {
         break;
       case Mode::steer:
         steer(options, end, counters);
+        break;
+      case Mode::batch_steer:
+        batch_steer(options, end, counters);
         break;
     }
   } catch (const EndpointRefused& e) {

@@ -39,8 +39,7 @@ fly_fleet() {
   e2e_alive "$svc" || e2e_fail "the $run service died while the fleet flew"
   e2e_stop_service "$svc" "netsvc-$run"
   e2e_expect_totals "netsvc-$run" 20 0 0
-  e2e_last_summary "netsvc-$run" | grep -qE \
-    'dropped unknown=0 done=0 wrong_segment=0 bad_speed=0 wrong_writer=0 shutting_down=0$' ||
+  e2e_last_summary "netsvc-$run" | grep -qE "$E2E_NO_DROPS" ||
     e2e_fail "the $run service dropped commands: $(e2e_last_summary "netsvc-$run")"
 }
 
