@@ -4,8 +4,9 @@
 # run, the median of each figure per build, and the ratio B / A of the medians.
 #   bash scripts/stress-ab.sh OLD_BUILD_DIR NEW_BUILD_DIR NAME -- <skylink-stress options>
 # e.g. bash scripts/stress-ab.sh ../old/build build u1000 -- --uavs 1000 --procs 4 --max-segments 20 --ramp-s 2
-# Each build's skylink-stress starts the skylink-netsvc of its own build. Outputs in
-# out/stress-ab/<NAME>-<a|b>-<run>/.
+# Each build's skylink-stress starts the skylink-netsvc of its own build. A_OPTS and B_OPTS add
+# options to one side only, e.g. the same build twice with B_OPTS="--delivery batch". Outputs
+# in out/stress-ab/<NAME>-<a|b>-<run>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 usage() {
@@ -28,11 +29,12 @@ done
 mkdir -p "$out"
 for r in $(seq 1 "$reps"); do
   for side in a b; do
-    build=$build_a
-    [ "$side" = b ] && build=$build_b
+    build=$build_a side_opts=${A_OPTS:-}
+    [ "$side" = b ] && build=$build_b side_opts=${B_OPTS:-}
     dir="$out/$name-$side-$r"
     rm -rf "$dir"
-    "$build/clients/stress/skylink-stress" "$@" --out "$dir" > "$dir.txt" 2> "$dir.err" ||
+    # shellcheck disable=SC2086 # side_opts is a list of options
+    "$build/clients/stress/skylink-stress" "$@" $side_opts --out "$dir" > "$dir.txt" 2> "$dir.err" ||
       echo "$name-$side-$r: skylink-stress exited with $? (see $dir.txt)"
   done
 done
