@@ -75,7 +75,7 @@ inline constexpr std::uint32_t kMinPathVertices = 16;
 inline constexpr std::uint32_t kMaxPathVertices = 1'000'000;
 inline constexpr std::uint32_t kMaxSegmentSamples = 1'000'000;
 inline constexpr std::uint64_t kMaxLivePathVertices = 1'000'000'000;
-inline constexpr std::size_t kMaxAltitudes = 16;  // radio maps held: 58 MB each for the paper
+inline constexpr std::size_t kMaxAltitudes = 16;  // radio maps held: 83 MB each for the paper
 
 // Every field against its range; all errors at once. Field names are "service.<key>".
 FieldErrors validate_service_config(const ServiceConfig& config);
