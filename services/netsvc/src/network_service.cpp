@@ -131,14 +131,17 @@ struct NetworkService::Impl {
         command.uav_id(), command.segment_index(), command.speed_mps(), writer, received,
         std::nullopt};
     FleetStore::CommandOutcome outcome = store.accept_command(request);
-    if (auto* ticket = std::get_if<SegmentTicket>(&outcome)) {
-      if (!workers.post([this, t = *ticket](SamplerCache& samplers) mutable {
-            flight->fly(std::move(t), samplers);
-          })) {
-        store.fail_segment(*ticket, "the worker pool is stopped");
-      }
-    }
+    if (auto* ticket = std::get_if<SegmentTicket>(&outcome)) fly(*ticket);
     changes.notify();
+  }
+
+  // An accepted command's segment, to a worker; failed if the pool is stopped.
+  void fly(const SegmentTicket& ticket) {
+    if (!workers.post([this, t = ticket](SamplerCache& samplers) mutable {
+          flight->fly(std::move(t), samplers);
+        })) {
+      store.fail_segment(ticket, "the worker pool is stopped");
+    }
   }
 
   // Every entry goes through accept_command as a per-UAV command of the batch's writer; the
@@ -152,14 +155,8 @@ struct NetworkService::Impl {
     std::size_t accepted = 0;
     for (const auto& outcome : outcomes) accepted += std::holds_alternative<SegmentTicket>(outcome);
     outlet.expect_batch_kpis({batch.batch_id(), writer.guidPrefix}, accepted);
-    for (auto& outcome : outcomes) {
-      auto* ticket = std::get_if<SegmentTicket>(&outcome);
-      if (ticket == nullptr) continue;
-      if (!workers.post([this, t = *ticket](SamplerCache& samplers) mutable {
-            flight->fly(std::move(t), samplers);
-          })) {
-        store.fail_segment(*ticket, "the worker pool is stopped");
-      }
+    for (const auto& outcome : outcomes) {
+      if (const auto* ticket = std::get_if<SegmentTicket>(&outcome)) fly(*ticket);
     }
     changes.notify();
   }
