@@ -1,5 +1,6 @@
 // One mission of the default length (10 km, 200 segments, samples every 1 m) with UCB:
-// from the radio map cache, against the exact model in the same run.
+// from the radio map cache, against the exact model in the same run, and with the a3
+// handover model against the ideal one.
 #include <benchmark/benchmark.h>
 
 #include "skylink/mission/mission_runner.hpp"
@@ -38,10 +39,20 @@ const MissionWorld& coarse_world() {
   return w;
 }
 
+// The default scenario with the a3 handover model (docs/model.md Section 10).
+const MissionWorld& a3_world() {
+  static const MissionWorld w{[] {
+    Scenario s;
+    s.link.handover.model = "a3";
+    return s;
+  }()};
+  return w;
+}
+
 template <typename MakeSampler>
-void fly(benchmark::State& state, MakeSampler make_sampler) {
-  const MissionWorld& w = world();
+void fly(benchmark::State& state, MakeSampler make_sampler, const MissionWorld& w = world()) {
   std::uint64_t seed = 1;
+  double exact = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     Mission mission = w.make_mission(seed);
@@ -51,8 +62,14 @@ void fly(benchmark::State& state, MakeSampler make_sampler) {
     auto sampler = make_sampler(mission.plan());
     state.ResumeTiming();
     benchmark::DoNotOptimize(run_mission(mission, *policy, reward, *sampler).summary);
+    if (const auto* map = dynamic_cast<const RadioMapSampler*>(sampler.get())) {
+      exact += static_cast<double>(map->exact_samples());
+    }
     seed = seed % 16 + 1;
   }
+  // Link evaluations that fell back to the exact model, per mission.
+  state.counters["exact_per_mission"] =
+      benchmark::Counter(exact / static_cast<double>(state.iterations()));
 }
 
 void BM_MissionExact(benchmark::State& state) {
@@ -76,6 +93,15 @@ void BM_MissionRadioMap10m(benchmark::State& state) {
   fly(state, [](const MissionPlan& plan) { return coarse_world().make_sampler(plan.altitude_m); });
 }
 
+// The a3 model on the default refined map; the neighbour table is built before timing.
+void BM_MissionA3(benchmark::State& state) {
+  const MissionWorld& w = a3_world();
+  w.radio_map(w.scenario().uav.altitude_m);
+  w.measurement_context(w.scenario().uav.altitude_m);
+  fly(
+      state, [&w](const MissionPlan& plan) { return w.make_sampler(plan.altitude_m); }, w);
+}
+
 // What a sweep does per policy and value: replay a recorded path.
 void BM_MissionReplay(benchmark::State& state) {
   std::vector<std::vector<LinkState>> paths;
@@ -94,5 +120,6 @@ BENCHMARK(BM_MissionExact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MissionRadioMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MissionRadioMapBilinear)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MissionRadioMap10m)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionA3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MissionReplay)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -13,7 +13,7 @@ if(SKYLINK_NATIVE)
 endif()
 
 # Each module lists its own sources in src/<module>/CMakeLists.txt.
-foreach(module common config network channel antenna link power mobility bandit mission radiomap)
+foreach(module common config network channel antenna link power mobility bandit mission radiomap handover)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

@@ -87,6 +87,17 @@ bool RangeCheck::one_of(std::string_view field, const std::string& value,
   return false;
 }
 
+bool RangeCheck::one_of(std::string_view field, double value,
+                        std::initializer_list<double> options) {
+  std::string allowed = "one of {";
+  for (const double option : options) {
+    if (std::abs(value - option) <= 1e-9 * std::max(1.0, std::abs(option))) return true;
+    allowed += (allowed.size() > 8 ? ", " : "") + format_double(option);
+  }
+  fail(field, format_double(value), allowed + "}");
+  return false;
+}
+
 void RangeCheck::fail(std::string_view field, std::string value, std::string allowed) {
   errors_.push_back(FieldError{std::string(field), std::move(value), std::move(allowed)});
 }

@@ -26,6 +26,9 @@ class RangeCheck {
   bool integer_at_least(std::string_view field, long long value, long long low);
   bool one_of(std::string_view field, const std::string& value,
               std::initializer_list<std::string_view> options);
+  // A value from a standard's enumeration (equal within 1e-9 relative), such as TS 36.331's
+  // TimeToTrigger set.
+  bool one_of(std::string_view field, double value, std::initializer_list<double> options);
 
   // Adds an error as given, for checks that fit none of the shapes above.
   void fail(std::string_view field, std::string value, std::string allowed);

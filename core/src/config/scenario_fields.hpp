@@ -43,12 +43,42 @@ void visit_fields(ChannelConfig& c, Visitor& v) {
 }
 
 template <class Visitor>
+void visit_fields(RadioLinkFailureConfig& c, Visitor& v) {
+  v.field("enabled", c.enabled);
+  v.field("q_out_dB", c.q_out_dB);
+  v.field("q_in_dB", c.q_in_dB);
+  v.field("n310", c.n310);
+  v.field("n311", c.n311);
+  v.field("t310_s", c.t310_s);
+  v.field("reestablishment_s", c.reestablishment_s);
+}
+
+template <class Visitor>
+void visit_fields(HandoverConfig& c, Visitor& v) {
+  v.field("model", c.model);
+  v.field("l1_period_s", c.l1_period_s);
+  v.field("l3_period_s", c.l3_period_s);
+  v.field("filter_coefficient", c.filter_coefficient);
+  v.field("a3_offset_dB", c.a3_offset_dB);
+  v.field("hysteresis_dB", c.hysteresis_dB);
+  v.field("time_to_trigger_s", c.time_to_trigger_s);
+  v.field("preparation_s", c.preparation_s);
+  v.field("execution_s", c.execution_s);
+  v.field("ping_pong_s", c.ping_pong_s);
+  v.field("measured_cells", c.measured_cells);
+  v.field("fading", c.fading);
+  v.field("los_state_distance_m", c.los_state_distance_m);
+  v.section("rlf", c.rlf);
+}
+
+template <class Visitor>
 void visit_fields(LinkConfig& c, Visitor& v) {
   v.field("prb_uav", c.prb_uav);
   v.field("prb_bandwidth_Hz", c.prb_bandwidth_Hz);
   v.field("target_rate_bps", c.target_rate_bps);
   v.field("handover_hysteresis_dB", c.handover_hysteresis_dB);
   v.field("rate_step", c.rate_step);
+  v.section("handover", c.handover);
 }
 
 template <class Visitor>
@@ -89,6 +119,8 @@ void visit_fields(LearningConfig& c, Visitor& v) {
   v.field("beta_d", c.beta_d);
   v.field("beta_h", c.beta_h);
   v.field("beta_p", c.beta_p);
+  v.field("beta_hof", c.beta_hof);
+  v.field("beta_pp", c.beta_pp);
   v.field("c", c.c);
   v.field("window_segments", c.window_segments);
   v.field("discount", c.discount);

@@ -1,10 +1,12 @@
 // Every scenario field against its physical range, and the cross-field rules. Ranges come from
-// the paper, the standards the model follows, or an assumption of docs/model.md; docs/config.md lists them.
-// A few "resource guards" refuse values that would make a run allocate or loop without bound.
+// the paper, the standards the model follows, or an assumption of docs/model.md; docs/config.md
+// lists them. A few "resource guards" refuse values that would make a run allocate or loop without
+// bound.
 #include "skylink/config/validate_scenario.hpp"
 
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "number_text.hpp"
 #include "range_check.hpp"
@@ -27,6 +29,8 @@ constexpr double kMaxHexSites = 1e5;
 constexpr double kMaxSpeeds = 1e4;
 constexpr double kMaxMissionSamples = 1e8;
 constexpr double kMaxRadioMapPoints = 1e8;
+constexpr double kMaxL1Steps = 1e8;
+constexpr int kMaxMeasuredCells = 32;
 
 void check_network(const NetworkConfig& n, RangeCheck& check) {
   const bool hex = check.one_of("network.layout", n.layout, {"hex", "csv"}) && n.layout == "hex";
@@ -89,6 +93,77 @@ void check_link(const LinkConfig& l, int prb_total, RangeCheck& check) {
   check.open_closed("link.rate_step", l.rate_step, 0.0, 2.0);
 }
 
+// Radio link monitoring: TS 36.331 Section 6.3.6 (RLF-TimersAndConstants) enumerates T310,
+// N310 and N311; Qout and Qin of TS 36.133 Section 7.6 are SINR thresholds, Qin above Qout.
+void check_rlf(const RadioLinkFailureConfig& r, RangeCheck& check) {
+  if (check.closed("link.handover.rlf.q_out_dB", r.q_out_dB, -20.0, 0.0)) {
+    check.open_closed("link.handover.rlf.q_in_dB", r.q_in_dB, r.q_out_dB, 10.0);
+  } else {
+    check.closed("link.handover.rlf.q_in_dB", r.q_in_dB, -20.0, 10.0);
+  }
+  if (!(r.n310 == 1 || r.n310 == 2 || r.n310 == 3 || r.n310 == 4 || r.n310 == 6 || r.n310 == 8 ||
+        r.n310 == 10 || r.n310 == 20)) {
+    check.fail("link.handover.rlf.n310", std::to_string(r.n310),
+               "one of {1, 2, 3, 4, 6, 8, 10, 20} (TS 36.331)");
+  }
+  if (!(r.n311 >= 1 && (r.n311 <= 6 || r.n311 == 8 || r.n311 == 10))) {
+    check.fail("link.handover.rlf.n311", std::to_string(r.n311),
+               "one of {1, 2, 3, 4, 5, 6, 8, 10} (TS 36.331)");
+  }
+  check.one_of("link.handover.rlf.t310_s", r.t310_s, {0.0, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0});
+  check.closed("link.handover.rlf.reestablishment_s", r.reestablishment_s, 0.0, 10.0);
+}
+
+// The a3 model (docs/model.md Section 10): TS 36.331 enumerates filterCoefficient and
+// TimeToTrigger and bounds a3-Offset to [-15, 15] dB and Hysteresis to [0, 15] dB.
+void check_handover(const HandoverConfig& h, const Scenario& s, RangeCheck& check) {
+  check.one_of("link.handover.model", h.model, {"ideal", "a3"});
+  const bool l1_ok = check.closed("link.handover.l1_period_s", h.l1_period_s, 0.001, 1.0);
+  if (l1_ok && check.closed("link.handover.l3_period_s", h.l3_period_s, h.l1_period_s, 10.0)) {
+    const double ratio = h.l3_period_s / h.l1_period_s;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+      check.fail(
+          "link.handover.l3_period_s", format_double(h.l3_period_s),
+          "a whole multiple of link.handover.l1_period_s (" + format_double(h.l1_period_s) + ")");
+    }
+  } else if (!l1_ok) {
+    check.closed("link.handover.l3_period_s", h.l3_period_s, 0.001, 10.0);
+  }
+  const int k = h.filter_coefficient;
+  if (!(k >= 0 && (k <= 9 || (k <= 19 && k % 2 == 1)))) {
+    check.fail("link.handover.filter_coefficient", std::to_string(k),
+               "one of {0, 1, ..., 9, 11, 13, 15, 17, 19} (TS 36.331)");
+  }
+  check.closed("link.handover.a3_offset_dB", h.a3_offset_dB, -15.0, 15.0);
+  check.closed("link.handover.hysteresis_dB", h.hysteresis_dB, 0.0, 15.0);
+  check.one_of("link.handover.time_to_trigger_s", h.time_to_trigger_s,
+               {0.0, 0.04, 0.064, 0.08, 0.1, 0.128, 0.16, 0.256, 0.32, 0.48, 0.512, 0.64, 1.024,
+                1.28, 2.56, 5.12});
+  check.closed("link.handover.preparation_s", h.preparation_s, 0.0, 1.0);
+  check.closed("link.handover.execution_s", h.execution_s, 0.0, 1.0);
+  check.closed("link.handover.ping_pong_s", h.ping_pong_s, 0.0, 10.0);
+  check.integer("link.handover.measured_cells", h.measured_cells, 1, kMaxMeasuredCells);
+  check.open_closed("link.handover.los_state_distance_m", h.los_state_distance_m, 0.0, 1000.0);
+  check_rlf(h.rlf, check);
+  if (h.model != "a3") return;
+  // The a3 model's fading sums 2m squared Gaussians (handover/fading_process.hpp).
+  for (const auto& [field, m] : {std::pair{"channel.nakagami_m_los", s.channel.nakagami_m_los},
+                                 std::pair{"channel.nakagami_m_nlos", s.channel.nakagami_m_nlos}}) {
+    if (h.fading && m >= 0.5 && !(std::abs(2.0 * m - std::round(2.0 * m)) < 1e-9 && m <= 10.0)) {
+      check.fail(field, format_double(m),
+                 "a multiple of 0.5 up to 10 with link.handover.model a3 and fading on");
+    }
+  }
+  // Resource guard: the slowest mission takes path / v_min seconds, one step per L1 period.
+  const double steps = s.mission.path_length_m / s.uav.v_min_mps / h.l1_period_s;
+  if (l1_ok && s.uav.v_min_mps > 0.0 && s.mission.path_length_m > 0.0 && steps > kMaxL1Steps) {
+    check.fail("link.handover.l1_period_s", format_double(h.l1_period_s),
+               ">= " + format_double(s.mission.path_length_m / s.uav.v_min_mps / kMaxL1Steps) +
+                   " for this mission.path_length_m and uav.v_min_mps (at most " +
+                   format_double(kMaxL1Steps) + " measurement steps)");
+  }
+}
+
 // Zeng et al. 2019 Table I: every parameter of the propulsion model is a positive quantity.
 void check_power(const PowerConfig& p, RangeCheck& check) {
   check.positive("uav.power.blade_profile_power_W", p.blade_profile_power_W);
@@ -149,6 +224,8 @@ void check_learning(const LearningConfig& l, RangeCheck& check) {
   check.non_negative("learning.beta_d", l.beta_d);
   check.non_negative("learning.beta_h", l.beta_h);
   check.non_negative("learning.beta_p", l.beta_p);
+  check.non_negative("learning.beta_hof", l.beta_hof);
+  check.non_negative("learning.beta_pp", l.beta_pp);
   check.positive("learning.c", l.c);
   check.integer_at_least("learning.window_segments", l.window_segments, 1);
   check.open_closed("learning.discount", l.discount, 0.0, 1.0);
@@ -192,6 +269,7 @@ FieldErrors validate_scenario(const Scenario& scenario) {
   check_antenna(scenario.antenna, check);
   check_channel(scenario.channel, check);
   check_link(scenario.link, scenario.network.prb_total, check);
+  check_handover(scenario.link.handover, scenario, check);
   check_uav(scenario.uav, check);
   check_mission(scenario.mission, check);
   check_learning(scenario.learning, check);

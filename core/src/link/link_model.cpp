@@ -165,8 +165,11 @@ void LinkModel::compute_powers(const Position3& p, LinkWorkspace& ws) const {
 
 // compute_powers() for one cell at a time, in the same order of operations; cos and atan2
 // are the same element-wise functions, so the two agree to the rounding of exp and log.
-void LinkModel::mean_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n,
-                               double* out) const {
+// sink(k, los_mW, nlos_mW, p_los) per cell; with h_u >= 100 m every link is LoS and
+// sink(k, los_mW, los_mW, 1) is called.
+template <class Sink>
+void LinkModel::for_each_cell_power(const Position3& p, const std::int32_t* cells, std::size_t n,
+                                    Sink&& sink) const {
   const UmaAvCoefficients pl = uma_av_coefficients(p.z_m, carrier_GHz_);
   for (std::size_t k = 0; k < n; ++k) {
     const auto cell = static_cast<Eigen::Index>(cells[k]);
@@ -206,7 +209,7 @@ void LinkModel::mean_powers_mW(const Position3& p, const std::int32_t* cells, st
         std::exp(kDbToNeper * (gain_dB - (pl.los_offset_dB + pl.los_slope * log10_d3d))) *
         array_factor;
     if (pl.always_los) {
-      out[k] = los_mW;
+      sink(k, los_mW, los_mW, 1.0);
       continue;
     }
     // TR 36.777 Table B-1.
@@ -215,8 +218,25 @@ void LinkModel::mean_powers_mW(const Position3& p, const std::int32_t* cells, st
     const double nlos_mW =
         std::exp(kDbToNeper * (gain_dB - (pl.nlos_offset_dB + pl.nlos_slope * log10_d3d))) *
         array_factor;
-    out[k] = p_los * los_mW + (1.0 - p_los) * nlos_mW;
+    sink(k, los_mW, nlos_mW, p_los);
   }
+}
+
+void LinkModel::mean_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n,
+                               double* out) const {
+  for_each_cell_power(p, cells, n,
+                      [out](std::size_t k, double los_mW, double nlos_mW, double p_los) {
+                        out[k] = p_los == 1.0 ? los_mW : p_los * los_mW + (1.0 - p_los) * nlos_mW;
+                      });
+}
+
+void LinkModel::state_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n,
+                                double* los_mW, double* nlos_mW, double* los_probability) const {
+  for_each_cell_power(p, cells, n, [=](std::size_t k, double los, double nlos, double p_los) {
+    los_mW[k] = los;
+    nlos_mW[k] = nlos;
+    los_probability[k] = p_los;
+  });
 }
 
 std::size_t LinkModel::strongest(const CellPowers& powers) const {

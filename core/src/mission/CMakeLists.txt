@@ -1,6 +1,7 @@
 target_sources(skylink_core PRIVATE
   exact_sampler.cpp
   mission.cpp
+  mission_instants.cpp
   mission_plan.cpp
   mission_run.cpp
   mission_runner.cpp

@@ -15,11 +15,13 @@ constexpr double kPositionSlack_m = 1e-9;
 }  // namespace
 
 Mission::Mission(MissionPlan plan, RotaryWingPower power,
-                 std::shared_ptr<const std::vector<std::int32_t>> cell_ids)
+                 std::shared_ptr<const std::vector<std::int32_t>> cell_ids,
+                 std::optional<A3Link> a3)
     : plan_(std::move(plan)),
       power_(std::move(power)),
       cell_ids_(std::move(cell_ids)),
-      speed_mps_(plan_.initial_speed_mps) {}
+      speed_mps_(plan_.initial_speed_mps),
+      a3_(std::move(a3)) {}
 
 std::vector<std::size_t> Mission::feasible_arms() const {
   if (done()) return {};
@@ -38,9 +40,9 @@ SegmentResult Mission::fly_segment(std::size_t arm, LinkSampler& sampler, const 
   const double length_m = end_m - start_m;
   const double v1 = plan_.speeds_mps[arm];
   if (!is_reachable(speed_mps_, v1, plan_.a_max_mps2, length_m)) {
-    throw std::invalid_argument("mission: speed " + std::to_string(v1) + " m/s not reachable from " +
-                                std::to_string(speed_mps_) + " m/s within " +
-                                std::to_string(length_m) + " m at a_max");
+    throw std::invalid_argument("mission: speed " + std::to_string(v1) +
+                                " m/s not reachable from " + std::to_string(speed_mps_) +
+                                " m/s within " + std::to_string(length_m) + " m at a_max");
   }
   const SpeedProfile profile = SpeedProfile::make(speed_mps_, v1, plan_.a_max_mps2, length_m);
 
@@ -55,7 +57,30 @@ SegmentResult Mission::fly_segment(std::size_t arm, LinkSampler& sampler, const 
   r.energy_J = profile.energy_J(power_);
   r.mean_power_W = r.energy_J / r.duration_s;
 
-  // Walk the path samples: sample k at arc length k * spacing holds its link state until the
+  if (a3_) {
+    walk_instants(profile, start_m, end_m, r, sampler, sink);
+  } else {
+    walk_samples(profile, start_m, end_m, r, sampler, sink);
+  }
+  r.rho_d = r.disconnected_s / r.duration_s;
+  r.end_position = plan_.trajectory->position_at(end_m);
+
+  handovers_ += r.ho_count;
+  r.ho_total = handovers_;
+  time_s_ += r.duration_s;
+  distance_m_ += r.distance_m;
+  energy_J_ += r.energy_J;
+  disconnected_s_ += r.disconnected_s;
+  events_.add(r);
+  speed_mps_ = v1;
+  ++next_segment_;
+  r.done = done();
+  return r;
+}
+
+void Mission::walk_samples(const SpeedProfile& profile, double start_m, double end_m,
+                           SegmentResult& r, LinkSampler& sampler, const SampleSink& sink) {
+  // The path samples: sample k at arc length k * spacing holds its link state until the
   // next sample. Each sample is evaluated once, in order, in the segment that contains it.
   const double spacing_m = plan_.sample_spacing_m;
   const auto& ids = *cell_ids_;
@@ -68,7 +93,8 @@ SegmentResult Mission::fly_segment(std::size_t arm, LinkSampler& sampler, const 
       const LinkState next =
           sampler.sample(next_sample_, {xy.x_m, xy.y_m, plan_.altitude_m}, state_.serving);
       if (state_.serving >= 0 && next.serving != state_.serving) ++r.ho_count;
-      if (r.serving_cells.empty() || r.serving_cells.back() != ids[static_cast<std::size_t>(next.serving)]) {
+      if (r.serving_cells.empty() ||
+          r.serving_cells.back() != ids[static_cast<std::size_t>(next.serving)]) {
         r.serving_cells.push_back(ids[static_cast<std::size_t>(next.serving)]);
       }
       state_ = next;
@@ -81,32 +107,20 @@ SegmentResult Mission::fly_segment(std::size_t arm, LinkSampler& sampler, const 
       ++next_sample_;
     }
     const double until_m = std::min(end_m, static_cast<double>(next_sample_) * spacing_m);
-    const double dt_s = profile.time_at_distance_s(until_m - start_m) -
-                        profile.time_at_distance_s(pos_m - start_m);
+    const double dt_s =
+        profile.time_at_distance_s(until_m - start_m) - profile.time_at_distance_s(pos_m - start_m);
     if (state_.disconnected) r.disconnected_s += dt_s;
     sinr_time += state_.sinr_dB * dt_s;
     rate_time += state_.rate_bps * dt_s;
     pos_m = until_m;
   }
-  r.rho_d = r.disconnected_s / r.duration_s;
   r.mean_sinr_dB = sinr_time / r.duration_s;
   r.mean_rate_bps = rate_time / r.duration_s;
-  r.end_position = plan_.trajectory->position_at(end_m);
-
-  handovers_ += r.ho_count;
-  r.ho_total = handovers_;
-  time_s_ += r.duration_s;
-  distance_m_ += r.distance_m;
-  energy_J_ += r.energy_J;
-  disconnected_s_ += r.disconnected_s;
-  speed_mps_ = v1;
-  ++next_segment_;
-  r.done = done();
-  return r;
 }
 
 MissionSummary Mission::summary() const {
-  return make_summary(next_segment_, distance_m_, time_s_, energy_J_, disconnected_s_, handovers_);
+  return make_summary(next_segment_, distance_m_, time_s_, energy_J_, disconnected_s_, handovers_,
+                      events_);
 }
 
 }  // namespace skylink

@@ -3,8 +3,13 @@
 namespace skylink {
 
 MissionSummary make_summary(std::size_t segments, double distance_m, double travel_time_s,
-                            double energy_J, double disconnected_s, std::uint32_t handovers) {
+                            double energy_J, double disconnected_s, std::uint32_t handovers,
+                            const HandoverEventTotals& events) {
   MissionSummary s;
+  s.ho_failures = events.ho_failures;
+  s.rlfs = events.rlfs;
+  s.ping_pongs = events.ping_pongs;
+  s.interruption_s = events.interruption_s;
   s.segments = segments;
   s.distance_m = distance_m;
   s.travel_time_s = travel_time_s;

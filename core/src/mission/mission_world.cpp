@@ -1,11 +1,12 @@
 #include "skylink/mission/mission_world.hpp"
 
-#include "skylink/mission/exact_sampler.hpp"
-#include "skylink/network/cells_csv.hpp"
-#include "skylink/radiomap/radio_map.hpp"
-
 #include <algorithm>
 #include <thread>
+
+#include "skylink/mission/exact_sampler.hpp"
+#include "skylink/mobility/random.hpp"
+#include "skylink/network/cells_csv.hpp"
+#include "skylink/radiomap/radio_map.hpp"
 
 namespace skylink {
 namespace {
@@ -16,6 +17,12 @@ std::shared_ptr<const std::vector<std::int32_t>> ids_of(const Cells& cells) {
   for (const Cell& c : cells) ids->push_back(c.cell_id);
   return ids;
 }
+
+// Tiles of the a3 model's neighbour table (neighbour_table.hpp): five radio-map squares of
+// the default 5 m, small against the distance over which cell ranks change.
+constexpr double kNeighbourTile_m = 25.0;
+// Rng::derive_seed stream of the a3 model's measurements ("meas").
+constexpr std::uint64_t kMeasurementStream = 0x6d656173;
 
 }  // namespace
 
@@ -52,8 +59,34 @@ Mission MissionWorld::make_mission(std::uint64_t seed) const {
   return make_mission(make_mission_plan(scenario_, seed));
 }
 
+std::shared_ptr<const MeasurementContext> MissionWorld::measurement_context(
+    double altitude_m) const {
+  std::lock_guard lock(maps_mutex_);
+  auto& context = contexts_[altitude_m];
+  if (!context) {
+    GridSpec spec = radio_map_spec(scenario_, altitude_m);
+    spec.step_m = kNeighbourTile_m;
+    const HandoverConfig& config = scenario_.link.handover;
+    auto built = std::make_shared<MeasurementContext>();
+    built->link = &link_;
+    built->neighbours = std::make_shared<const NeighbourTable>(
+        build_neighbour_table(link_, spec, static_cast<std::size_t>(config.measured_cells) + 1,
+                              std::max(1u, std::thread::hardware_concurrency())));
+    built->config = config;
+    built->carrier_GHz = scenario_.network.carrier_GHz;
+    built->nakagami_m_los = scenario_.channel.nakagami_m_los;
+    built->nakagami_m_nlos = scenario_.channel.nakagami_m_nlos;
+    context = std::move(built);
+  }
+  return context;
+}
+
 Mission MissionWorld::make_mission(MissionPlan plan) const {
-  return Mission(std::move(plan), power_, cell_ids_);
+  if (scenario_.link.handover.model != "a3") return Mission(std::move(plan), power_, cell_ids_);
+  // The fading and LoS draws of a mission have their own stream of the mission seed.
+  A3Link link(measurement_context(plan.altitude_m),
+              Rng::derive_seed(plan.seed, kMeasurementStream));
+  return Mission(std::move(plan), power_, cell_ids_, std::move(link));
 }
 
 }  // namespace skylink

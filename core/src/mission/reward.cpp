@@ -5,8 +5,7 @@
 namespace skylink {
 
 RewardFunction::RewardFunction(const LearningConfig& learning,
-                               const std::vector<double>& speeds_mps,
-                               const RotaryWingPower& power)
+                               const std::vector<double>& speeds_mps, const RotaryWingPower& power)
     : learning_(learning),
       v_min_mps_(speeds_mps.front()),
       v_max_mps_(speeds_mps.back()),
@@ -30,8 +29,11 @@ double RewardFunction::reward(const SegmentResult& segment,
                               double mean_handovers_per_segment) const {
   const double gain = learning_.beta_v + learning_.beta_d * segment.rho_d -
                       learning_.beta_h * mean_handovers_per_segment;
-  return gain * normalised_speed(segment.speed_mps) -
-         learning_.beta_p * normalised_power(segment.mean_power_W);
+  const double paper = gain * normalised_speed(segment.speed_mps) -
+                       learning_.beta_p * normalised_power(segment.mean_power_W);
+  if (learning_.beta_hof == 0.0 && learning_.beta_pp == 0.0) return paper;
+  // The a3 model's events, per segment (docs/model.md Section 10.5).
+  return paper - learning_.beta_hof * segment.ho_failures - learning_.beta_pp * segment.ping_pongs;
 }
 
 }  // namespace skylink

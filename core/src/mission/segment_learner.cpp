@@ -41,6 +41,7 @@ double SegmentLearner::observe(SegmentResult segment) {
   distance_m_ += segment.distance_m;
   energy_J_ += segment.energy_J;
   disconnected_s_ += segment.disconnected_s;
+  events_.add(segment);
   run_.rewards.push_back(r);
   run_.mean_handovers.push_back(nbar);
   run_.segments.push_back(std::move(segment));
@@ -52,7 +53,7 @@ MissionSummary SegmentLearner::summary() const {
   // Mission counts handovers along the way; the last segment's running total is that count.
   const std::uint32_t handovers = run_.segments.empty() ? 0 : run_.segments.back().ho_total;
   return make_summary(run_.segments.size(), distance_m_, travel_time_s_, energy_J_,
-                      disconnected_s_, handovers);
+                      disconnected_s_, handovers, events_);
 }
 
 MissionRun SegmentLearner::take_run() {

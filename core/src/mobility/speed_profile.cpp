@@ -69,6 +69,15 @@ double SpeedProfile::speed_at_time_mps(double t_s) const {
   return v0_mps_ + accel_mps2_ * t;
 }
 
+double SpeedProfile::distance_at_time_m(double t_s) const {
+  const double t = std::clamp(t_s, 0.0, duration_s());
+  // s = v0 t + a t^2 / 2 on the ramp, then the cruise at v1.
+  if (t >= ramp_duration_s_) {
+    return std::min(length_m_, ramp_distance_m_ + v1_mps_ * (t - ramp_duration_s_));
+  }
+  return std::min(ramp_distance_m_, v0_mps_ * t + 0.5 * accel_mps2_ * t * t);
+}
+
 double SpeedProfile::energy_J(const RotaryWingPower& power) const {
   return power.ramp_energy_J(v0_mps_, v1_mps_, ramp_duration_s_) +
          power.power_W(v1_mps_) * (cruise_distance_m_ / v1_mps_);

@@ -71,6 +71,7 @@ std::string radio_map_key(const Scenario& scenario, const Cells& cells, double h
   relevant.antenna = scenario.antenna;
   relevant.channel = scenario.channel;
   relevant.link = scenario.link;
+  relevant.link.handover = HandoverConfig{};  // the a3 model reads the map; it does not shape it
   relevant.radio_map.step_m = scenario.radio_map.step_m;
   relevant.radio_map.refine = scenario.radio_map.refine;
   std::ostringstream text;
@@ -329,7 +330,12 @@ bool RadioMapSampler::sample_border(std::size_t square, const Position3& p, doub
     // the hysteresis.
     if (mean_mW[best] <= mean_mW[k] * hysteresis_linear_) serving = k;
   }
-  const BorderCandidate& c = first[serving];
+  return candidate_state(first[serving], fx, fy, out);
+}
+
+bool RadioMapSampler::candidate_state(const BorderCandidate& c, double fx, double fy,
+                                      LinkState& out) const {
+  const BorderTable& table = map_->borders();
   double rate_bps = 0.0;
   if (c.fine == kNoFineGrid) {
     // Every corner is more than kHoleBand_rel from the target: so is the whole square.
@@ -390,6 +396,80 @@ LinkState RadioMapSampler::sample(std::size_t index, const Position3& p,
   }
   ++exact_samples_;
   return exact_.sample(index, p, previous_serving);
+}
+
+LinkState RadioMapSampler::sample_cell(const Position3& p, std::int32_t cell) {
+  const GridSpec& spec = map_->grid().spec;
+  const double gx = (p.x_m - spec.x_min_m) / spec.step_m;
+  const double gy = (p.y_m - spec.y_min_m) / spec.step_m;
+  const auto nx = static_cast<double>(spec.nx()), ny = static_cast<double>(spec.ny());
+  if (p.z_m == spec.height_m && gx >= 0.0 && gy >= 0.0 && gx <= nx - 1.0 && gy <= ny - 1.0) {
+    const auto i = std::min(static_cast<std::size_t>(gx), spec.nx() - 2);
+    const auto j = std::min(static_cast<std::size_t>(gy), spec.ny() - 2);
+    const std::size_t square = j * (spec.nx() - 1) + i;
+    const Grid& grid = map_->grid();
+    const std::int32_t corner = grid.at(i, j).serving;
+    const bool uniform = corner == grid.at(i + 1, j).serving &&
+                         corner == grid.at(i, j + 1).serving &&
+                         corner == grid.at(i + 1, j + 1).serving;
+    const BorderTable& table = map_->borders();
+    if (uniform && corner == cell) {
+      const LinkState state = sample(0, p, -1);
+      if (state.serving == cell) return state;
+    } else if (!table.empty() && table.begin[square + 1] > table.begin[square]) {
+      const BorderCandidate* first = table.candidates.data() + table.begin[square];
+      const BorderCandidate* last = table.candidates.data() + table.begin[square + 1];
+      const auto* c =
+          std::find_if(first, last, [cell](const BorderCandidate& b) { return b.cell == cell; });
+      LinkState state;
+      if (c != last &&
+          candidate_state(*c, gx - static_cast<double>(i), gy - static_cast<double>(j), state)) {
+        ++map_samples_;
+        ++border_samples_;
+        return state;
+      }
+    }
+    LinkState state;
+    if (corner_interpolation(i, j, gx - static_cast<double>(i), gy - static_cast<double>(j), cell,
+                             state)) {
+      ++map_samples_;
+      return state;
+    }
+  }
+  ++exact_samples_;
+  return exact_.sample_cell(p, cell);
+}
+
+bool RadioMapSampler::corner_interpolation(std::size_t i, std::size_t j, double fx, double fy,
+                                           std::int32_t cell, LinkState& out) {
+  // Bounds the memory of a sampler that lives through many missions (a sweep's worker).
+  constexpr std::size_t kMaxCornerStates = 1u << 20;
+  if (corner_states_.size() > kMaxCornerStates) corner_states_.clear();
+  const GridSpec& spec = map_->grid().spec;
+  double sinr_dB[4], rate_bps[4];
+  const std::size_t points[4] = {j * spec.nx() + i, j * spec.nx() + i + 1, (j + 1) * spec.nx() + i,
+                                 (j + 1) * spec.nx() + i + 1};
+  for (int k = 0; k < 4; ++k) {
+    const auto key =
+        (static_cast<std::uint64_t>(points[k]) << 16) | static_cast<std::uint32_t>(cell);
+    auto [it, inserted] = corner_states_.try_emplace(key);
+    if (inserted) {
+      const std::size_t pi = points[k] % spec.nx(), pj = points[k] / spec.nx();
+      const LinkState corner = exact_.sample_cell({spec.x(pi), spec.y(pj), spec.height_m}, cell);
+      it->second = {corner.sinr_dB, corner.rate_bps};
+    }
+    sinr_dB[k] = it->second.first;
+    rate_bps[k] = it->second.second;
+  }
+  // As in a uniform square: the corners agree on connectivity, each clear of the target by
+  // the hole band, so the interpolated rate is on their side of it.
+  for (const double r : rate_bps) {
+    if (std::abs(r - target_rate_bps_) < kHoleBand_rel * target_rate_bps_) return false;
+    if ((r < target_rate_bps_) != (rate_bps[0] < target_rate_bps_)) return false;
+  }
+  const double rate = lerp2(fx, fy, rate_bps);
+  out = {cell, lerp2(fx, fy, sinr_dB), rate, rate < target_rate_bps_};
+  return true;
 }
 
 }  // namespace skylink

@@ -41,12 +41,45 @@ struct ChannelConfig {
   double noise_dBm_per_Hz = -174.0;  // paper Table I: -204 dBW/Hz, no noise figure
 };
 
+// Radio link monitoring (TS 36.133 Section 7.6, TS 36.331 Section 5.3.11; values of
+// TR 36.839 Section 5.2). Off: no radio link failure and no handover failure.
+struct RadioLinkFailureConfig {
+  bool enabled = true;
+  double q_out_dB = -8.0;           // out-of-sync below this wideband SINR
+  double q_in_dB = -6.0;            // in-sync above it
+  int n310 = 1;                     // consecutive out-of-sync indications that start T310
+  int n311 = 1;                     // consecutive in-sync indications that stop it
+  double t310_s = 1.0;              // expiry: radio link failure
+  double reestablishment_s = 0.5;   // failure to data on the best cell again (assumption)
+};
+
+// How the UAV changes cell (docs/model.md Section 10). "ideal": the strongest mean cell at
+// every sample (the paper). "a3": measurements in time, L3 filter, event A3 with
+// time-to-trigger, preparation and execution, radio link failure (TS 36.331, TR 36.839).
+struct HandoverConfig {
+  std::string model = "ideal";
+  double l1_period_s = 0.04;        // L1 measurement sampling (TR 36.839)
+  double l3_period_s = 0.2;         // L3 filtering and event evaluation (TR 36.839)
+  int filter_coefficient = 4;       // k of TS 36.331 5.5.3.2; 0 = filter off
+  double a3_offset_dB = 2.0;        // Off of TS 36.331 5.5.4.4
+  double hysteresis_dB = 0.0;       // Hys of TS 36.331 5.5.4.4
+  double time_to_trigger_s = 0.16;  // one of TS 36.331's TimeToTrigger values
+  double preparation_s = 0.05;      // trigger to execution (TR 36.839)
+  double execution_s = 0.04;        // interruption while the UAV moves to the target
+  double ping_pong_s = 1.0;         // T_pp of TR 36.839
+  int measured_cells = 8;           // strongest cells measured besides the serving one
+  bool fading = true;               // Nakagami-m fast fading on every measurement
+  double los_state_distance_m = 50.0;  // LoS state correlation distance (TR 38.901 UMa)
+  RadioLinkFailureConfig rlf;
+};
+
 struct LinkConfig {
   int prb_uav = 1;                      // n_u
   double prb_bandwidth_Hz = 180'000.0;  // W per PRB
   double target_rate_bps = 100'000.0;   // r_t (paper Table I)
   double handover_hysteresis_dB = 0.0;  // A3-style offset; 0 = always the strongest cell
   double rate_step = 0.75;              // trapezoid step in u = ln z for the ergodic rate
+  HandoverConfig handover;
 };
 
 // Zeng, Xu, Zhang, "Energy minimization for wireless communication with rotary-wing UAV",
@@ -87,6 +120,10 @@ struct LearningConfig {
   double beta_d = 1.0;
   double beta_h = 1.0;
   double beta_p = 1.0;
+  // Skylink's extension for the a3 handover model: the reward loses beta_hof per handover
+  // failure and beta_pp per ping-pong of the segment. 0 (the default) is the paper's reward.
+  double beta_hof = 0.0;
+  double beta_pp = 0.0;
   double c = 1.0;
   int window_segments = 50;    // sliding-window UCB
   double discount = 0.95;      // discounted UCB

@@ -59,6 +59,11 @@ class LinkModel {
   void mean_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n,
                       double* out) const;
 
+  // The same cells' powers by LoS state and their LoS probability (TR 36.777 Table B-1):
+  // the a3 model draws each link's state (docs/model.md Section 10).
+  void state_powers_mW(const Position3& p, const std::int32_t* cells, std::size_t n, double* los_mW,
+                       double* nlos_mW, double* los_probability) const;
+
   // The strongest cell by mean received power (ties: lowest index).
   std::size_t strongest(const CellPowers& powers) const;
 
@@ -75,6 +80,10 @@ class LinkModel {
   const ErgodicRateIntegrator& rate_integrator() const { return rate_; }
 
  private:
+  template <class Sink>
+  void for_each_cell_power(const Position3& p, const std::int32_t* cells, std::size_t n,
+                           Sink&& sink) const;
+
   Cells cells_;
   // Co-located cells share a site: geometry and path loss are computed once per site.
   Eigen::ArrayXd site_x_m_, site_y_m_, site_height_m_;

@@ -10,8 +10,8 @@ class ExactSampler final : public LinkSampler {
  public:
   ExactSampler(const LinkModel& model, double hysteresis_dB);
 
-  LinkState sample(std::size_t index, const Position3& p,
-                   std::int32_t previous_serving) override;
+  LinkState sample(std::size_t index, const Position3& p, std::int32_t previous_serving) override;
+  LinkState sample_cell(const Position3& p, std::int32_t cell) override;
 
  private:
   const LinkModel& model_;

@@ -5,12 +5,15 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "skylink/handover/a3_link.hpp"
 #include "skylink/mission/link_sampler.hpp"
 #include "skylink/mission/mission_plan.hpp"
 #include "skylink/mission/mission_run.hpp"
 #include "skylink/mission/segment_result.hpp"
+#include "skylink/mobility/speed_profile.hpp"
 #include "skylink/power/rotary_wing_power.hpp"
 
 namespace skylink {
@@ -19,9 +22,12 @@ using SampleSink = std::function<void(const SampleRecord&)>;
 
 class Mission {
  public:
-  // cell_ids maps the sampler's serving index to the operator's cell_id.
+  // cell_ids maps the sampler's serving index to the operator's cell_id. With an A3Link the
+  // mission flies the a3 handover model in time (docs/model.md Section 10); without, the
+  // paper's association at every path sample.
   Mission(MissionPlan plan, RotaryWingPower power,
-          std::shared_ptr<const std::vector<std::int32_t>> cell_ids);
+          std::shared_ptr<const std::vector<std::int32_t>> cell_ids,
+          std::optional<A3Link> a3 = std::nullopt);
 
   const MissionPlan& plan() const { return plan_; }
   std::size_t next_segment() const { return next_segment_; }
@@ -38,6 +44,13 @@ class Mission {
   MissionSummary summary() const;
 
  private:
+  // The link along the segment [start_m, end_m) flown with `profile`, into r: at every path
+  // sample (ideal model) or at every measurement instant (a3 model).
+  void walk_samples(const SpeedProfile& profile, double start_m, double end_m, SegmentResult& r,
+                    LinkSampler& sampler, const SampleSink& sink);
+  void walk_instants(const SpeedProfile& profile, double start_m, double end_m, SegmentResult& r,
+                     LinkSampler& sampler, const SampleSink& sink);
+
   MissionPlan plan_;
   RotaryWingPower power_;
   std::shared_ptr<const std::vector<std::int32_t>> cell_ids_;
@@ -50,6 +63,9 @@ class Mission {
   double energy_J_ = 0.0;
   double disconnected_s_ = 0.0;
   std::uint32_t handovers_ = 0;
+  HandoverEventTotals events_;
+  std::optional<A3Link> a3_;
+  std::size_t next_instant_ = 0;  // a3: index of the next measurement instant, t = k T_L1
 };
 
 }  // namespace skylink

@@ -38,7 +38,11 @@ class MissionWorld {
   // The radio map of one altitude, built (or loaded from radio_map.cache_dir) on first use.
   std::shared_ptr<const RadioMap> radio_map(double altitude_m) const;
 
-  // A mission on the scenario's random-direction path for this seed.
+  // What a3 missions at one altitude share (the neighbour table), built on first use.
+  std::shared_ptr<const MeasurementContext> measurement_context(double altitude_m) const;
+
+  // A mission on the scenario's random-direction path for this seed; with
+  // link.handover.model a3 it flies the a3 model.
   Mission make_mission(std::uint64_t seed) const;
   Mission make_mission(MissionPlan plan) const;
 
@@ -50,6 +54,7 @@ class MissionWorld {
   // Radio maps by altitude, built on first use; guarded because workers share the world.
   mutable std::mutex maps_mutex_;
   mutable std::map<double, std::shared_ptr<const RadioMap>> maps_;
+  mutable std::map<double, std::shared_ptr<const MeasurementContext>> contexts_;
 };
 
 }  // namespace skylink

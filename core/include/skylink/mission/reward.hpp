@@ -3,7 +3,10 @@
 //            - beta_P (P_u(t) - P_min) / (P_max - P_min)
 // with speed and power normalised to [0, 1] over the speed set V: P_min and P_max are the
 // extremes of the power curve P(v) on V. nbar_H(t) is the running mean of handovers per
-// segment up to and including t (Algorithm 1, line 6).
+// segment up to and including t (Algorithm 1, line 6). With learning.beta_hof or beta_pp
+// (the a3 handover model, docs/model.md Section 10.5) the reward also loses
+//   beta_HOF n_HOF(t) + beta_PP n_PP(t),
+// the segment's handover failures and ping-pongs; both default to 0, the paper's reward.
 #pragma once
 
 #include <vector>

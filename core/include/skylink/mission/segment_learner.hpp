@@ -57,6 +57,7 @@ class SegmentLearner {
   double travel_time_s_ = 0.0;
   double distance_m_ = 0.0;
   double energy_J_ = 0.0;
+  HandoverEventTotals events_;
   double disconnected_s_ = 0.0;
 };
 

@@ -20,6 +20,9 @@ class Rng {
   double uniform(double a, double b) { return a + (b - a) * uniform01(); }
   // Uniform on {0, ..., n - 1}, unbiased (rejection of the top partial block); n must be > 0.
   std::size_t uniform_index(std::size_t n);
+  // Standard normal by the Marsaglia polar method (Marsaglia & Bray 1964); the second variate
+  // of each accepted pair is kept for the next call.
+  double standard_normal();
 
   // An independent seed for stream `stream` of a run seeded with `seed`: splitmix64
   // (Steele, Lea, Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014)
@@ -28,6 +31,8 @@ class Rng {
 
  private:
   std::mt19937_64 engine_;
+  double spare_normal_ = 0.0;
+  bool has_spare_normal_ = false;
 };
 
 // The splitmix64 finaliser: a bijection of 64-bit words with good avalanche.

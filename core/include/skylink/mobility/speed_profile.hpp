@@ -39,6 +39,8 @@ class SpeedProfile {
   double time_at_distance_s(double s_m) const;
   double speed_at_distance_mps(double s_m) const;
   double speed_at_time_mps(double t_s) const;
+  // Distance flown t_s after the segment start: the inverse of time_at_distance_s().
+  double distance_at_time_m(double t_s) const;
 
   // Propulsion energy: the ramp integral of P(v(t)) plus P(v1) times the cruise time.
   double energy_J(const RotaryWingPower& power) const;

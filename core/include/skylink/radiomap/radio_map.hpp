@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "skylink/mission/exact_sampler.hpp"
@@ -62,6 +64,12 @@ class RadioMapSampler final : public LinkSampler {
                   double hysteresis_dB);
 
   LinkState sample(std::size_t index, const Position3& p, std::int32_t previous_serving) override;
+  // From the map where the cell is the corners' serving one or a border candidate; else
+  // interpolated bilinearly from the cell's exact states at the square's corners, kept for
+  // the sampler's life (corner_states_); the exact model where those corners disagree on
+  // connectivity or lie within kHoleBand_rel of the target rate.
+  LinkState sample_cell(const Position3& p, std::int32_t cell) override;
+  std::size_t cached_corners() const { return corner_states_.size(); }
 
   std::size_t exact_samples() const { return exact_samples_; }
   std::size_t map_samples() const { return map_samples_; }
@@ -72,6 +80,10 @@ class RadioMapSampler final : public LinkSampler {
   // band (or the previous cell is no candidate, with hysteresis) and needs the exact model.
   bool sample_border(std::size_t square, const Position3& p, double fx, double fy,
                      std::int32_t previous_serving, LinkState& out) const;
+  bool corner_interpolation(std::size_t i, std::size_t j, double fx, double fy, std::int32_t cell,
+                            LinkState& out);
+  // A candidate's interpolated state; false in the guard band around the target rate.
+  bool candidate_state(const BorderCandidate& c, double fx, double fy, LinkState& out) const;
 
   std::shared_ptr<const RadioMap> map_;
   ExactSampler exact_;
@@ -79,6 +91,8 @@ class RadioMapSampler final : public LinkSampler {
   double hysteresis_linear_;
   const LinkModel& model_;
   double target_rate_bps_;
+  // Exact SINR (dB) and rate of a cell at a grid point, by (point << 16 | cell).
+  std::unordered_map<std::uint64_t, std::pair<double, double>> corner_states_;
   std::size_t exact_samples_ = 0;
   std::size_t map_samples_ = 0;
   std::size_t border_samples_ = 0;

@@ -1,0 +1,36 @@
+// The cells a UAV measures near each point of the area, for the a3 model (docs/model.md
+// Section 10.1). A UE measures the serving cell and the strongest cells it detects
+// (TS 36.133 Section 8.1.2.2: at least 8 per carrier); finding them among every cell of the
+// network at every 40 ms would cost a full network evaluation per measurement. The table
+// keeps, for every square tile of the area, the union of the strongest cells by mean
+// received power at the tile's four corners; a measurement then ranks only those.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "skylink/link/link_model.hpp"
+#include "skylink/radiomap/grid.hpp"
+
+namespace skylink {
+
+struct NeighbourTable {
+  GridSpec spec;                     // tile corners: the grid's points
+  std::vector<std::uint32_t> begin;  // per tile (j * (nx - 1) + i), CSR into cells
+  std::vector<std::int32_t> cells;   // sorted by cell index within a tile
+
+  // The candidates of the tile holding (x, y); a point on the area's edge or a rounding
+  // error outside it reads the nearest tile.
+  std::span<const std::int32_t> cells_at(double x_m, double y_m) const;
+  std::size_t memory_bytes() const {
+    return begin.size() * sizeof(std::uint32_t) + cells.size() * sizeof(std::int32_t);
+  }
+};
+
+// Strongest `per_corner` cells at every corner of spec's grid (exact mean powers), merged per
+// tile. Independent of the thread count.
+NeighbourTable build_neighbour_table(const LinkModel& model, const GridSpec& spec,
+                                     std::size_t per_corner, unsigned threads);
+
+}  // namespace skylink

@@ -1,0 +1,6 @@
+target_sources(skylink_core PRIVATE
+  a3_link.cpp
+  fading_process.cpp
+  handover_procedure.cpp
+  measurement_model.cpp
+  neighbour_table.cpp)

@@ -1,0 +1,71 @@
+#include "skylink/handover/neighbour_table.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <thread>
+
+namespace skylink {
+
+std::span<const std::int32_t> NeighbourTable::cells_at(double x_m, double y_m) const {
+  const std::size_t sx = spec.nx() - 1, sy = spec.ny() - 1;
+  const double gx = std::clamp((x_m - spec.x_min_m) / spec.step_m, 0.0, static_cast<double>(sx));
+  const double gy = std::clamp((y_m - spec.y_min_m) / spec.step_m, 0.0, static_cast<double>(sy));
+  const std::size_t i = std::min(static_cast<std::size_t>(gx), sx - 1);
+  const std::size_t j = std::min(static_cast<std::size_t>(gy), sy - 1);
+  const std::size_t tile = j * sx + i;
+  return {cells.data() + begin[tile], cells.data() + begin[tile + 1]};
+}
+
+NeighbourTable build_neighbour_table(const LinkModel& model, const GridSpec& spec,
+                                     std::size_t per_corner, unsigned threads) {
+  const std::size_t nx = spec.nx(), ny = spec.ny();
+  const std::size_t keep = std::min(per_corner, model.cell_count());
+  // The strongest `keep` cells of every corner point, row-major.
+  std::vector<std::int32_t> strongest(nx * ny * keep);
+  auto rows = [&](std::size_t first_row, std::size_t step) {
+    LinkWorkspace ws = model.make_workspace();
+    std::vector<std::int32_t> order(model.cell_count());
+    for (std::size_t j = first_row; j < ny; j += step) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        model.compute_powers({spec.x(i), spec.y(j), spec.height_m}, ws);
+        std::iota(order.begin(), order.end(), 0);
+        std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep),
+                          order.end(), [&](std::int32_t a, std::int32_t b) {
+                            const double pa = ws.powers.mean_mW[a], pb = ws.powers.mean_mW[b];
+                            return pa > pb || (pa == pb && a < b);
+                          });
+        std::copy_n(order.begin(), keep,
+                    strongest.begin() + static_cast<std::ptrdiff_t>((j * nx + i) * keep));
+      }
+    }
+  };
+  const unsigned workers = std::max(1u, threads);
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(rows, w, workers);
+  rows(0, workers);
+  for (auto& t : pool) t.join();
+
+  NeighbourTable table;
+  table.spec = spec;
+  const std::size_t sx = nx - 1, sy = ny - 1;
+  table.begin.reserve(sx * sy + 1);
+  table.begin.push_back(0);
+  std::vector<std::int32_t> tile;
+  for (std::size_t j = 0; j < sy; ++j) {
+    for (std::size_t i = 0; i < sx; ++i) {
+      tile.clear();
+      for (const std::size_t corner :
+           {j * nx + i, j * nx + i + 1, (j + 1) * nx + i, (j + 1) * nx + i + 1}) {
+        const auto first = strongest.begin() + static_cast<std::ptrdiff_t>(corner * keep);
+        tile.insert(tile.end(), first, first + static_cast<std::ptrdiff_t>(keep));
+      }
+      std::sort(tile.begin(), tile.end());
+      tile.erase(std::unique(tile.begin(), tile.end()), tile.end());
+      table.cells.insert(table.cells.end(), tile.begin(), tile.end());
+      table.begin.push_back(static_cast<std::uint32_t>(table.cells.size()));
+    }
+  }
+  return table;
+}
+
+}  // namespace skylink
