@@ -1,5 +1,5 @@
-// skylink sweep: one learning parameter over a list of values, N runs per value, every
-// policy on the same trajectories (paper Fig. 3-6).
+// skylink sweep: one parameter (learning or scenario) over a list of values, N runs per
+// value, every policy on the same trajectories (paper Fig. 3-6).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -37,7 +37,12 @@ void write_sweep_csv(const SweepResult& result, const std::string& path) {
                          "ho_rate_per_s", "ho_rate_per_km", "energy_J"}) {
     out << ',' << pi << "_mean," << pi << "_ci95";
   }
-  out << ",f,f_lo,f_hi\n";
+  out << ",f,f_lo,f_hi";
+  // The a3 handover model's events (0 with the ideal model), after the paper's columns.
+  for (const char* pi : {"ho_failures", "rlfs", "ping_pongs", "interruption_s"}) {
+    out << ',' << pi << "_mean," << pi << "_ci95";
+  }
+  out << '\n';
   for (const SweepRow& r : result.rows) {
     out << result.spec.param << ',' << format_number(r.value) << ',' << r.policy << ','
         << result.spec.runs;
@@ -46,7 +51,30 @@ void write_sweep_csv(const SweepResult& result, const std::string& path) {
       out << ',' << format_number(s->mean) << ',' << format_number(s->ci95);
     }
     out << ',' << format_number(r.f) << ',' << format_number(r.f_lo) << ','
-        << format_number(r.f_hi) << '\n';
+        << format_number(r.f_hi);
+    for (const Stat* s : {&r.ho_failures, &r.rlfs, &r.ping_pongs, &r.interruption_s}) {
+      out << ',' << format_number(s->mean) << ',' << format_number(s->ci95);
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+// One row per mission: the values behind every mean of sweep.csv.
+void write_runs_csv(const SweepResult& result, const std::string& path) {
+  std::ofstream out(path);
+  out << "param,value,policy,run,seed,travel_time_s,mean_speed_mps,mean_power_W,energy_J,"
+         "disconnected_s,handovers,ho_rate_per_s,ho_rate_per_km,ho_failures,rlfs,ping_pongs,"
+         "interruption_s\n";
+  for (const SweepRun& r : result.runs) {
+    const MissionSummary& m = r.summary;
+    out << result.spec.param << ',' << format_number(r.value) << ',' << r.policy << ',' << r.run
+        << ',' << r.seed << ',' << format_number(m.travel_time_s) << ','
+        << format_number(m.mean_speed_mps) << ',' << format_number(m.mean_power_W) << ','
+        << format_number(m.energy_J) << ',' << format_number(m.disconnected_s) << ',' << m.handovers
+        << ',' << format_number(m.ho_rate_per_s) << ',' << format_number(m.ho_rate_per_km) << ','
+        << m.ho_failures << ',' << m.rlfs << ',' << m.ping_pongs << ','
+        << format_number(m.interruption_s) << '\n';
   }
   if (!out) throw std::runtime_error("cannot write " + path);
 }
@@ -54,11 +82,17 @@ void write_sweep_csv(const SweepResult& result, const std::string& path) {
 }  // namespace
 
 void add_sweep_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand(
-      "sweep", "Sweep one learning parameter; every policy against the random benchmark");
+  auto* cmd =
+      app.add_subcommand("sweep", "Sweep one parameter; every policy against the random benchmark");
   auto o = std::make_shared<SweepOptions>();
   cmd->add_option("--config", o->config, "Scenario YAML (default: the paper's scenario)");
-  cmd->add_option("--param", o->param, "beta_v | beta_h | beta_d | beta_p | c")->required();
+  cmd->add_option("--param", o->param,
+                  "beta_v | beta_h | beta_d | beta_p | beta_hof | beta_pp | c, or a scenario key: "
+                  "uav.altitude_m, "
+                  "uav.v_max_mps, uav.v_step_mps, link.handover_hysteresis_dB, "
+                  "link.handover.time_to_trigger_s, link.handover.hysteresis_dB, "
+                  "link.handover.a3_offset_dB")
+      ->required();
   cmd->add_option("--values", o->values, "Comma-separated values")->required()->delimiter(',');
   cmd->add_option("--runs", o->runs, "Missions per value (seeds mission.seed, +1, ...)")
       ->capture_default_str()
@@ -78,14 +112,16 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       spec.param = o->param;
       spec.values = o->values;
       spec.runs = o->runs;
-      spec.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
+      spec.threads =
+          o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
       spec.base_seed = scenario.mission.seed;
       spec.exact = o->exact;
       spec.weights = scenario.learning.objective_weights;
       FieldErrors errors;
       if (!o->weights.empty()) {
         if (o->weights.size() != 4) {
-          errors.push_back({"--weights", std::to_string(o->weights.size()) + " values", "4 values a1,a2,a3,a4"});
+          errors.push_back(
+              {"--weights", std::to_string(o->weights.size()) + " values", "4 values a1,a2,a3,a4"});
         } else {
           for (std::size_t i = 0; i < 4; ++i) spec.weights[i] = o->weights[i];
         }
@@ -100,7 +136,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       } catch (const InputError& e) {
         errors.insert(errors.end(), e.errors().begin(), e.errors().end());
       }
-      const FieldErrors sweep_errors = validate_sweep(spec);
+      const FieldErrors sweep_errors = validate_sweep(spec, scenario);
       errors.insert(errors.end(), sweep_errors.begin(), sweep_errors.end());
       if (!errors.empty()) throw InputError(std::move(errors));
 
@@ -115,18 +151,20 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       const SweepResult result =
           run_sweep(world, spec, [&](std::size_t done, std::size_t) { bar.update(done); });
       bar.finish();
-      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       write_sweep_csv(result, o->out + "/sweep.csv");
+      write_runs_csv(result, o->out + "/runs.csv");
       for (const SweepRow& r : result.rows) {
         if (r.policy == "random") continue;
-        spdlog::info("sweep: {}={} {}: speed={:.2f} m/s T_tr={:.0f} s P={:.1f} W T_D={:.1f} s "
-                     "R_H={:.4f}/s f={:.4f} [{:.4f}, {:.4f}]",
-                     spec.param, r.value, r.policy, r.speed_mps.mean, r.travel_time_s.mean,
-                     r.mean_power_W.mean, r.disconnected_s.mean, r.ho_rate_per_s.mean, r.f, r.f_lo,
-                     r.f_hi);
+        spdlog::info(
+            "sweep: {}={} {}: speed={:.2f} m/s T_tr={:.0f} s P={:.1f} W T_D={:.1f} s "
+            "R_H={:.4f}/s f={:.4f} [{:.4f}, {:.4f}]",
+            spec.param, r.value, r.policy, r.speed_mps.mean, r.travel_time_s.mean,
+            r.mean_power_W.mean, r.disconnected_s.mean, r.ho_rate_per_s.mean, r.f, r.f_lo, r.f_hi);
       }
-      spdlog::info("sweep: {} missions in {:.1f} s; wrote {}/sweep.csv",
-                   spec.runs * (1 + spec.values.size() * spec.policies.size()), elapsed_s, o->out);
+      spdlog::info("sweep: {} missions in {:.1f} s; wrote {}/sweep.csv and runs.csv",
+                   result.runs.size(), elapsed_s, o->out);
       if (o->plot && !plot_sweep(result, o->out)) {
         throw std::runtime_error("sweep.png failed (see above); sweep.csv is written");
       }

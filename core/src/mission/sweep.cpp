@@ -4,10 +4,12 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 #include "skylink/common/csv.hpp"
+#include "skylink/config/validate_scenario.hpp"
 #include "skylink/mission/mission_runner.hpp"
 #include "skylink/mission/replay_sampler.hpp"
 #include "skylink/mobility/random.hpp"
@@ -18,12 +20,14 @@ namespace {
 constexpr std::size_t kBootstrapResamples = 1000;
 constexpr std::uint64_t kBootstrapSeed = 0x626F6F74;  // "boot"
 
+// The a3 model reads the recorded strongest states and asks `live` for the other cells.
 MissionSummary fly(const MissionWorld& world, const MissionPlan& plan, const PolicySpec& spec,
-                   const LearningConfig& learning, const std::vector<LinkState>& states) {
+                   const LearningConfig& learning, const std::vector<LinkState>& states,
+                   LinkSampler& live) {
   Mission mission = world.make_mission(plan);
   auto policy = make_policy(spec, plan.speeds_mps, learning, plan.seed);
   const RewardFunction reward(learning, plan.speeds_mps, world.power());
-  ReplaySampler replay(states);
+  ReplaySampler replay(states, &live);
   return run_mission(mission, *policy, reward, replay).summary;
 }
 
@@ -39,7 +43,8 @@ Stat stat_of(const std::vector<MissionSummary>& runs, double (*get)(const Missio
 }
 
 SweepRow make_row(double value, const std::string& policy, const std::vector<MissionSummary>& runs,
-                  const std::vector<MissionSummary>& benchmark, const std::array<double, 4>& weights) {
+                  const std::vector<MissionSummary>& benchmark,
+                  const std::array<double, 4>& weights) {
   SweepRow row;
   row.value = value;
   row.policy = policy;
@@ -50,6 +55,10 @@ SweepRow make_row(double value, const std::string& policy, const std::vector<Mis
   row.ho_rate_per_s = stat_of(runs, [](const MissionSummary& s) { return s.ho_rate_per_s; });
   row.ho_rate_per_km = stat_of(runs, [](const MissionSummary& s) { return s.ho_rate_per_km; });
   row.energy_J = stat_of(runs, [](const MissionSummary& s) { return s.energy_J; });
+  row.ho_failures = stat_of(runs, [](const MissionSummary& s) { return double(s.ho_failures); });
+  row.rlfs = stat_of(runs, [](const MissionSummary& s) { return double(s.rlfs); });
+  row.ping_pongs = stat_of(runs, [](const MissionSummary& s) { return double(s.ping_pongs); });
+  row.interruption_s = stat_of(runs, [](const MissionSummary& s) { return s.interruption_s; });
   row.f = objective_f(mean_indicators(runs), mean_indicators(benchmark), weights);
   // Paired bootstrap: resample run indices, recompute both means on the same resample.
   Rng rng(kBootstrapSeed);
@@ -73,25 +82,86 @@ SweepRow make_row(double value, const std::string& policy, const std::vector<Mis
 }  // namespace
 
 void set_learning_param(LearningConfig& learning, const std::string& param, double value) {
-  if (param == "beta_v") learning.beta_v = value;
-  else if (param == "beta_h") learning.beta_h = value;
-  else if (param == "beta_d") learning.beta_d = value;
-  else if (param == "beta_p") learning.beta_p = value;
-  else if (param == "c") learning.c = value;
-  else throw std::invalid_argument("unknown learning parameter " + param);
+  if (param == "beta_v")
+    learning.beta_v = value;
+  else if (param == "beta_h")
+    learning.beta_h = value;
+  else if (param == "beta_d")
+    learning.beta_d = value;
+  else if (param == "beta_p")
+    learning.beta_p = value;
+  else if (param == "beta_hof")
+    learning.beta_hof = value;
+  else if (param == "beta_pp")
+    learning.beta_pp = value;
+  else if (param == "c")
+    learning.c = value;
+  else
+    throw std::invalid_argument("unknown learning parameter " + param);
 }
 
-FieldErrors validate_sweep(const SweepSpec& spec) {
+const std::vector<std::string>& sweep_scenario_params() {
+  static const std::vector<std::string> params{"uav.altitude_m",
+                                               "uav.v_max_mps",
+                                               "uav.v_step_mps",
+                                               "link.handover_hysteresis_dB",
+                                               "link.handover.time_to_trigger_s",
+                                               "link.handover.hysteresis_dB",
+                                               "link.handover.a3_offset_dB"};
+  return params;
+}
+
+void set_scenario_param(Scenario& scenario, const std::string& param, double value) {
+  if (param == "uav.altitude_m")
+    scenario.uav.altitude_m = value;
+  else if (param == "uav.v_max_mps")
+    scenario.uav.v_max_mps = value;
+  else if (param == "uav.v_step_mps")
+    scenario.uav.v_step_mps = value;
+  else if (param == "link.handover_hysteresis_dB")
+    scenario.link.handover_hysteresis_dB = value;
+  else if (param == "link.handover.time_to_trigger_s")
+    scenario.link.handover.time_to_trigger_s = value;
+  else if (param == "link.handover.hysteresis_dB")
+    scenario.link.handover.hysteresis_dB = value;
+  else if (param == "link.handover.a3_offset_dB")
+    scenario.link.handover.a3_offset_dB = value;
+  else
+    throw std::invalid_argument("unknown scenario parameter " + param);
+}
+
+FieldErrors validate_sweep(const SweepSpec& spec, const Scenario& scenario) {
   FieldErrors errors;
-  const bool known = spec.param == "beta_v" || spec.param == "beta_h" || spec.param == "beta_d" ||
-                     spec.param == "beta_p" || spec.param == "c";
-  if (!known) errors.push_back({"--param", spec.param, "beta_v, beta_h, beta_d, beta_p or c"});
+  const auto& scenario_params = sweep_scenario_params();
+  const bool learning_param = spec.param == "beta_v" || spec.param == "beta_h" ||
+                              spec.param == "beta_d" || spec.param == "beta_p" ||
+                              spec.param == "beta_hof" || spec.param == "beta_pp" ||
+                              spec.param == "c";
+  const bool scenario_param = std::find(scenario_params.begin(), scenario_params.end(),
+                                        spec.param) != scenario_params.end();
+  if (!learning_param && !scenario_param) {
+    std::string allowed = "beta_v, beta_h, beta_d, beta_p, beta_hof, beta_pp, c";
+    for (const auto& p : scenario_params) allowed += ", " + p;
+    errors.push_back({"--param", spec.param, allowed});
+  }
   if (spec.values.empty()) errors.push_back({"--values", "", "a comma-separated list of numbers"});
-  for (double v : spec.values) {
+  if (scenario_param) {
+    // Each value must make a valid scenario; the error names the key and its range.
+    for (double v : spec.values) {
+      Scenario s = scenario;
+      set_scenario_param(s, spec.param, v);
+      for (FieldError e : validate_scenario(s)) {
+        e.field = "--values (" + e.field + ")";
+        errors.push_back(std::move(e));
+      }
+    }
+  }
+  for (double v : learning_param ? spec.values : std::vector<double>{}) {
     const bool ok = std::isfinite(v) && (spec.param == "c" ? v > 0.0 : v >= 0.0) && v <= 1e6;
     if (!ok) {
-      errors.push_back({"--values", format_number(v),
-                        spec.param == "c" ? "finite numbers in (0, 1e6]" : "finite numbers in [0, 1e6]"});
+      errors.push_back(
+          {"--values", format_number(v),
+           spec.param == "c" ? "finite numbers in (0, 1e6]" : "finite numbers in [0, 1e6]"});
     }
   }
   if (spec.runs < 1 || spec.runs > 100000) {
@@ -99,7 +169,8 @@ FieldErrors validate_sweep(const SweepSpec& spec) {
   }
   double sum = 0.0;
   for (double w : spec.weights) {
-    if (!(std::isfinite(w) && w >= 0.0)) errors.push_back({"--weights", format_number(w), "each >= 0"});
+    if (!(std::isfinite(w) && w >= 0.0))
+      errors.push_back({"--weights", format_number(w), "each >= 0"});
     sum += w;
   }
   if (std::abs(sum - 1.0) > 1e-9) {
@@ -115,34 +186,62 @@ SweepResult run_sweep(const MissionWorld& world, const SweepSpec& spec,
                       const std::function<void(std::size_t, std::size_t)>& progress) {
   const PolicySpec benchmark_spec = parse_policy_spec("random");
   const std::size_t runs = spec.runs, values = spec.values.size(), learners = spec.policies.size();
-  std::vector<MissionSummary> benchmark(runs);
+  const auto& scenario_params = sweep_scenario_params();
+  const bool per_value_world = std::find(scenario_params.begin(), scenario_params.end(),
+                                         spec.param) != scenario_params.end();
+  // A learning parameter keeps the world and its benchmark; a scenario parameter makes one
+  // world (and one benchmark) per value.
+  std::vector<std::unique_ptr<MissionWorld>> own_worlds;
+  std::vector<const MissionWorld*> worlds(values, &world);
+  std::vector<LearningConfig> learning(values, world.scenario().learning);
+  for (std::size_t v = 0; v < values; ++v) {
+    if (per_value_world) {
+      Scenario s = world.scenario();
+      set_scenario_param(s, spec.param, spec.values[v]);
+      own_worlds.push_back(std::make_unique<MissionWorld>(s));
+      worlds[v] = own_worlds.back().get();
+    } else {
+      set_learning_param(learning[v], spec.param, spec.values[v]);
+    }
+  }
+  const std::size_t benchmarks = per_value_world ? values : 1;
+  std::vector<MissionSummary> benchmark(benchmarks * runs);  // [b * runs + run]
   // learner[(value * learners + policy) * runs + run]
   std::vector<MissionSummary> learner(values * learners * runs);
-  std::vector<LearningConfig> learning(values, world.scenario().learning);
-  for (std::size_t v = 0; v < values; ++v) set_learning_param(learning[v], spec.param, spec.values[v]);
 
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex progress_mutex;
   std::exception_ptr failure;
   auto worker = [&] {
     try {
-    auto sampler = spec.exact ? world.make_exact_sampler()
-                              : world.make_sampler(world.scenario().uav.altitude_m);
-    for (std::size_t r = next++; r < runs; r = next++) {
-      const MissionPlan plan = make_mission_plan(world.scenario(), spec.base_seed + r);
-      const std::vector<LinkState> states = record_path_states(plan, *sampler);
-      benchmark[r] = fly(world, plan, benchmark_spec, world.scenario().learning, states);
-      for (std::size_t v = 0; v < values; ++v) {
-        for (std::size_t p = 0; p < learners; ++p) {
-          learner[(v * learners + p) * runs + r] = fly(world, plan, spec.policies[p], learning[v], states);
+      std::vector<std::unique_ptr<LinkSampler>> samplers(benchmarks);
+      for (std::size_t r = next++; r < runs; r = next++) {
+        for (std::size_t b = 0; b < benchmarks; ++b) {
+          const MissionWorld& w = *worlds[b];
+          auto& sampler = samplers[b];
+          if (!sampler) {
+            sampler =
+                spec.exact ? w.make_exact_sampler() : w.make_sampler(w.scenario().uav.altitude_m);
+          }
+          const MissionPlan plan = make_mission_plan(w.scenario(), spec.base_seed + r);
+          const bool a3 = w.scenario().link.handover.model == "a3";
+          const std::vector<LinkState> states = record_path_states(plan, *sampler, a3);
+          benchmark[b * runs + r] =
+              fly(w, plan, benchmark_spec, w.scenario().learning, states, *sampler);
+          for (std::size_t v = per_value_world ? b : 0; v < (per_value_world ? b + 1 : values);
+               ++v) {
+            for (std::size_t p = 0; p < learners; ++p) {
+              learner[(v * learners + p) * runs + r] =
+                  fly(w, plan, spec.policies[p], learning[v], states, *sampler);
+            }
+          }
+        }
+        const std::size_t total_done = ++done;
+        if (progress) {
+          std::lock_guard lock(progress_mutex);
+          progress(total_done, runs);
         }
       }
-      const std::size_t total_done = ++done;
-      if (progress) {
-        std::lock_guard lock(progress_mutex);
-        progress(total_done, runs);
-      }
-    }
     } catch (...) {
       std::lock_guard lock(progress_mutex);
       if (!failure) failure = std::current_exception();
@@ -157,12 +256,24 @@ SweepResult run_sweep(const MissionWorld& world, const SweepSpec& spec,
 
   SweepResult result;
   result.spec = spec;
+  auto add_runs = [&](double value, const std::string& policy, const MissionSummary* first) {
+    for (std::size_t r = 0; r < runs; ++r) {
+      result.runs.push_back({value, policy, r, spec.base_seed + r, first[r]});
+    }
+  };
   for (std::size_t v = 0; v < values; ++v) {
-    result.rows.push_back(make_row(spec.values[v], "random", benchmark, benchmark, spec.weights));
+    const auto bench_first =
+        benchmark.begin() + static_cast<std::ptrdiff_t>((per_value_world ? v : 0) * runs);
+    const std::vector<MissionSummary> bench(bench_first,
+                                            bench_first + static_cast<std::ptrdiff_t>(runs));
+    result.rows.push_back(make_row(spec.values[v], "random", bench, bench, spec.weights));
+    add_runs(spec.values[v], "random", bench.data());
     for (std::size_t p = 0; p < learners; ++p) {
       const auto first = learner.begin() + static_cast<std::ptrdiff_t>((v * learners + p) * runs);
       const std::vector<MissionSummary> runs_of(first, first + static_cast<std::ptrdiff_t>(runs));
-      result.rows.push_back(make_row(spec.values[v], spec.policies[p].text, runs_of, benchmark, spec.weights));
+      result.rows.push_back(
+          make_row(spec.values[v], spec.policies[p].text, runs_of, bench, spec.weights));
+      add_runs(spec.values[v], spec.policies[p].text, runs_of.data());
     }
   }
   return result;

@@ -16,7 +16,7 @@ TEST(Reproducibility, SweepRowsAreIdenticalForAnyThreadCount) {
   spec.runs = 6;
   spec.policies = parse_policy_list("ucb,random,thompson");
   spec.base_seed = 11;
-  ASSERT_TRUE(validate_sweep(spec).empty());
+  ASSERT_TRUE(validate_sweep(spec, Scenario{}).empty());
 
   std::vector<SweepResult> results;
   for (unsigned threads : {1u, 2u, 3u}) {

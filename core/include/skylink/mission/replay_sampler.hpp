@@ -26,13 +26,18 @@ class RecordingSampler final : public LinkSampler {
 
 class ReplaySampler final : public LinkSampler {
  public:
-  explicit ReplaySampler(const std::vector<LinkState>& states) : states_(states) {}
+  // live, when given, answers sample_cell(): the a3 model asks for cells that are not the
+  // recorded (strongest) ones, which depend on the flight, not only on the path.
+  explicit ReplaySampler(const std::vector<LinkState>& states, LinkSampler* live = nullptr)
+      : states_(states), live_(live) {}
 
   // Throws std::out_of_range past the recorded path.
   LinkState sample(std::size_t index, const Position3& p, std::int32_t previous_serving) override;
+  LinkState sample_cell(const Position3& p, std::int32_t cell) override;
 
  private:
   const std::vector<LinkState>& states_;
+  LinkSampler* live_;
 };
 
 }  // namespace skylink
@@ -41,7 +46,10 @@ namespace skylink {
 
 struct MissionPlan;
 
-// The link state of every sample of a plan's path, in order, from `source`.
-std::vector<LinkState> record_path_states(const MissionPlan& plan, LinkSampler& source);
+// The link state of every sample of a plan's path, in order, from `source`: each sample
+// given the previous sample's cell (the ideal model's association, hysteresis included), or
+// with strongest_only the strongest cell at every sample (what the a3 model reads).
+std::vector<LinkState> record_path_states(const MissionPlan& plan, LinkSampler& source,
+                                          bool strongest_only = false);
 
 }  // namespace skylink
