@@ -1,5 +1,6 @@
 #include "range_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "number_text.hpp"

@@ -30,6 +30,8 @@ constexpr double kMaxSpeeds = 1e4;
 constexpr double kMaxMissionSamples = 1e8;
 constexpr double kMaxRadioMapPoints = 1e8;
 constexpr double kMaxL1Steps = 1e8;
+constexpr double kMinL1Period_s = 0.001;
+constexpr double kMaxL1Period_s = 1.0;
 constexpr int kMaxMeasuredCells = 32;
 
 void check_network(const NetworkConfig& n, RangeCheck& check) {
@@ -118,7 +120,8 @@ void check_rlf(const RadioLinkFailureConfig& r, RangeCheck& check) {
 // TimeToTrigger and bounds a3-Offset to [-15, 15] dB and Hysteresis to [0, 15] dB.
 void check_handover(const HandoverConfig& h, const Scenario& s, RangeCheck& check) {
   check.one_of("link.handover.model", h.model, {"ideal", "a3"});
-  const bool l1_ok = check.closed("link.handover.l1_period_s", h.l1_period_s, 0.001, 1.0);
+  const bool l1_ok =
+      check.closed("link.handover.l1_period_s", h.l1_period_s, kMinL1Period_s, kMaxL1Period_s);
   if (l1_ok && check.closed("link.handover.l3_period_s", h.l3_period_s, h.l1_period_s, 10.0)) {
     const double ratio = h.l3_period_s / h.l1_period_s;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
@@ -127,7 +130,7 @@ void check_handover(const HandoverConfig& h, const Scenario& s, RangeCheck& chec
           "a whole multiple of link.handover.l1_period_s (" + format_double(h.l1_period_s) + ")");
     }
   } else if (!l1_ok) {
-    check.closed("link.handover.l3_period_s", h.l3_period_s, 0.001, 10.0);
+    check.closed("link.handover.l3_period_s", h.l3_period_s, kMinL1Period_s, 10.0);
   }
   const int k = h.filter_coefficient;
   if (!(k >= 0 && (k <= 9 || (k <= 19 && k % 2 == 1)))) {
@@ -149,18 +152,32 @@ void check_handover(const HandoverConfig& h, const Scenario& s, RangeCheck& chec
   // The a3 model's fading sums 2m squared Gaussians (handover/fading_process.hpp).
   for (const auto& [field, m] : {std::pair{"channel.nakagami_m_los", s.channel.nakagami_m_los},
                                  std::pair{"channel.nakagami_m_nlos", s.channel.nakagami_m_nlos}}) {
-    if (h.fading && m >= 0.5 && !(std::abs(2.0 * m - std::round(2.0 * m)) < 1e-9 && m <= 10.0)) {
+    // A non-finite or too small m is already reported by check_channel.
+    if (h.fading && std::isfinite(m) && m >= 0.5 &&
+        !(std::abs(2.0 * m - std::round(2.0 * m)) < 1e-9 && m <= 10.0)) {
       check.fail(field, format_double(m),
                  "a multiple of 0.5 up to 10 with link.handover.model a3 and fading on");
     }
   }
   // Resource guard: the slowest mission takes path / v_min seconds, one step per L1 period.
-  const double steps = s.mission.path_length_m / s.uav.v_min_mps / h.l1_period_s;
-  if (l1_ok && s.uav.v_min_mps > 0.0 && s.mission.path_length_m > 0.0 && steps > kMaxL1Steps) {
-    check.fail("link.handover.l1_period_s", format_double(h.l1_period_s),
-               ">= " + format_double(s.mission.path_length_m / s.uav.v_min_mps / kMaxL1Steps) +
-                   " for this mission.path_length_m and uav.v_min_mps (at most " +
-                   format_double(kMaxL1Steps) + " measurement steps)");
+  // Bad path lengths and speeds are reported on their own fields.
+  const double path_m = s.mission.path_length_m, v_min_mps = s.uav.v_min_mps;
+  if (!(l1_ok && std::isfinite(path_m) && path_m > 0.0 && std::isfinite(v_min_mps) &&
+        v_min_mps > 0.0)) {
+    return;
+  }
+  if (path_m / v_min_mps / h.l1_period_s > kMaxL1Steps) {
+    const std::string why = " (at most " + format_double(kMaxL1Steps) + " measurement steps)";
+    const double min_l1_s = path_m / v_min_mps / kMaxL1Steps;
+    if (min_l1_s <= kMaxL1Period_s) {
+      check.fail("link.handover.l1_period_s", format_double(h.l1_period_s),
+                 ">= " + format_double(min_l1_s) +
+                     " for this mission.path_length_m and uav.v_min_mps" + why);
+    } else {
+      check.fail("uav.v_min_mps", format_double(v_min_mps),
+                 ">= " + format_double(path_m / (kMaxL1Steps * h.l1_period_s)) +
+                     " for this mission.path_length_m with link.handover.model a3" + why);
+    }
   }
 }
 

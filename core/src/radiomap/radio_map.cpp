@@ -63,6 +63,33 @@ GridSpec radio_map_spec(const Scenario& scenario, double height_m) {
   return spec;
 }
 
+namespace {
+
+// The lines of `yaml` (scenario_to_yaml()) in the sections a map depends on: network, antenna,
+// channel, link without link.handover (the a3 model reads the map, it does not shape it),
+// and radio_map. A key added to any other section leaves every map's key as it was.
+std::string map_relevant_yaml(const std::string& yaml) {
+  std::istringstream in(yaml);
+  std::string line, out;
+  bool keep = false, in_handover = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ') {
+      const std::string section = line.substr(0, line.find(':'));
+      keep = section == "network" || section == "antenna" || section == "channel" ||
+             section == "link" || section == "radio_map";
+      in_handover = false;
+    } else if (keep && line.rfind("  handover:", 0) == 0) {
+      in_handover = true;
+    } else if (in_handover && line.rfind("    ", 0) != 0) {
+      in_handover = false;
+    }
+    if (keep && !in_handover) out += line + '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string radio_map_key(const Scenario& scenario, const Cells& cells, double height_m) {
   // Only the sections the link depends on; the mission and learning sections do not matter.
   Scenario relevant;
@@ -71,11 +98,10 @@ std::string radio_map_key(const Scenario& scenario, const Cells& cells, double h
   relevant.antenna = scenario.antenna;
   relevant.channel = scenario.channel;
   relevant.link = scenario.link;
-  relevant.link.handover = HandoverConfig{};  // the a3 model reads the map; it does not shape it
   relevant.radio_map.step_m = scenario.radio_map.step_m;
   relevant.radio_map.refine = scenario.radio_map.refine;
   std::ostringstream text;
-  text << scenario_to_yaml(relevant) << "height_m=" << format_number(height_m)
+  text << map_relevant_yaml(scenario_to_yaml(relevant)) << "height_m=" << format_number(height_m)
        << " version=" << kFormatVersion << '\n';
   write_cells_csv(text, cells);
   char hex[17];
