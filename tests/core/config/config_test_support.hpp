@@ -46,6 +46,28 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.link.target_rate_bps, b.link.target_rate_bps);
   EXPECT_EQ(a.link.handover_hysteresis_dB, b.link.handover_hysteresis_dB);
   EXPECT_EQ(a.link.rate_step, b.link.rate_step);
+  const HandoverConfig& ha = a.link.handover;
+  const HandoverConfig& hb = b.link.handover;
+  EXPECT_EQ(ha.model, hb.model);
+  EXPECT_EQ(ha.l1_period_s, hb.l1_period_s);
+  EXPECT_EQ(ha.l3_period_s, hb.l3_period_s);
+  EXPECT_EQ(ha.filter_coefficient, hb.filter_coefficient);
+  EXPECT_EQ(ha.a3_offset_dB, hb.a3_offset_dB);
+  EXPECT_EQ(ha.hysteresis_dB, hb.hysteresis_dB);
+  EXPECT_EQ(ha.time_to_trigger_s, hb.time_to_trigger_s);
+  EXPECT_EQ(ha.preparation_s, hb.preparation_s);
+  EXPECT_EQ(ha.execution_s, hb.execution_s);
+  EXPECT_EQ(ha.ping_pong_s, hb.ping_pong_s);
+  EXPECT_EQ(ha.measured_cells, hb.measured_cells);
+  EXPECT_EQ(ha.fading, hb.fading);
+  EXPECT_EQ(ha.los_state_distance_m, hb.los_state_distance_m);
+  EXPECT_EQ(ha.rlf.enabled, hb.rlf.enabled);
+  EXPECT_EQ(ha.rlf.q_out_dB, hb.rlf.q_out_dB);
+  EXPECT_EQ(ha.rlf.q_in_dB, hb.rlf.q_in_dB);
+  EXPECT_EQ(ha.rlf.n310, hb.rlf.n310);
+  EXPECT_EQ(ha.rlf.n311, hb.rlf.n311);
+  EXPECT_EQ(ha.rlf.t310_s, hb.rlf.t310_s);
+  EXPECT_EQ(ha.rlf.reestablishment_s, hb.rlf.reestablishment_s);
 
   EXPECT_EQ(a.uav.altitude_m, b.uav.altitude_m);
   EXPECT_EQ(a.uav.v_min_mps, b.uav.v_min_mps);
@@ -72,6 +94,8 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.learning.beta_d, b.learning.beta_d);
   EXPECT_EQ(a.learning.beta_h, b.learning.beta_h);
   EXPECT_EQ(a.learning.beta_p, b.learning.beta_p);
+  EXPECT_EQ(a.learning.beta_hof, b.learning.beta_hof);
+  EXPECT_EQ(a.learning.beta_pp, b.learning.beta_pp);
   EXPECT_EQ(a.learning.c, b.learning.c);
   EXPECT_EQ(a.learning.window_segments, b.learning.window_segments);
   EXPECT_EQ(a.learning.discount, b.learning.discount);
@@ -79,6 +103,7 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
 
   EXPECT_EQ(a.radio_map.enabled, b.radio_map.enabled);
   EXPECT_EQ(a.radio_map.step_m, b.radio_map.step_m);
+  EXPECT_EQ(a.radio_map.refine, b.radio_map.refine);
   EXPECT_EQ(a.radio_map.cache_dir, b.radio_map.cache_dir);
 }
 

@@ -46,6 +46,27 @@ TEST(LoadErrors, UnknownKeyTwoLevelsDown) {
             std::string::npos);
 }
 
+TEST(LoadErrors, UnknownKeyInLinkHandover) {
+  const FieldErrors errors = load_errors("link:\n  handover:\n    time_to_triger_s: 0.16\n");
+  ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+  EXPECT_EQ(errors[0].field, "link.handover.time_to_triger_s");
+  EXPECT_EQ(errors[0].value, "0.16");
+  EXPECT_NE(errors[0].allowed.find("did you mean time_to_trigger_s?"), std::string::npos)
+      << errors[0].allowed;
+  EXPECT_NE(errors[0].allowed.find("link.handover keys are model, l1_period_s"), std::string::npos)
+      << errors[0].allowed;
+}
+
+TEST(LoadErrors, UnknownKeyInLinkHandoverRlf) {
+  const FieldErrors errors = load_errors("link:\n  handover:\n    rlf:\n      t311_s: 1\n");
+  ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+  EXPECT_EQ(errors[0].field, "link.handover.rlf.t311_s");
+  EXPECT_NE(errors[0].allowed.find("did you mean t310_s?"), std::string::npos) << errors[0].allowed;
+  EXPECT_NE(errors[0].allowed.find("link.handover.rlf keys are enabled, q_out_dB"),
+            std::string::npos)
+      << errors[0].allowed;
+}
+
 TEST(LoadErrors, UnknownKeyWithoutValueShowsNull) {
   const FieldErrors errors = load_errors("link:\n  hysteresis:\n");
   ASSERT_TRUE(has_error(errors, "link.hysteresis"));

@@ -134,9 +134,10 @@ TEST(ScenarioKeyPaths, ListsNestedKeysInFileOrder) {
   EXPECT_EQ(keys.back(), "radio_map.cache_dir");
   EXPECT_NE(std::find(keys.begin(), keys.end(), "uav.power.induced_power_W"), keys.end());
   EXPECT_NE(std::find(keys.begin(), keys.end(), "learning.objective_weights"), keys.end());
-  // 9 network + 9 antenna + 3 channel + 5 link + 5 uav + 8 power + 6 mission + 8 learning
-  // + 4 radio_map, counted from scenario.hpp.
-  EXPECT_EQ(keys.size(), 57u);
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "link.handover.rlf.t310_s"), keys.end());
+  // 9 network + 9 antenna + 3 channel + 5 link + 13 link.handover + 7 link.handover.rlf
+  // + 5 uav + 8 power + 6 mission + 10 learning + 4 radio_map, counted from scenario.hpp.
+  EXPECT_EQ(keys.size(), 79u);
 }
 
 }  // namespace

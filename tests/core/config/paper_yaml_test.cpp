@@ -67,8 +67,9 @@ TEST(PaperYaml, CommentsEveryKey) {
     EXPECT_NE(line.find(" # "), std::string::npos) << "no comment on: " << line;
     EXPECT_NE(line.find('('), std::string::npos) << "no source on: " << line;
   }
-  // 57 keys and 9 section headers (8 top-level sections and uav.power).
-  EXPECT_EQ(keys, 66);
+  // 79 keys and 11 section headers (8 top-level sections, link.handover,
+  // link.handover.rlf and uav.power).
+  EXPECT_EQ(keys, 90);
 }
 
 TEST(ConfigDocs, DescribeEveryKey) {

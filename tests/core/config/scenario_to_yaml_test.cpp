@@ -50,6 +50,26 @@ Scenario unusual_scenario() {
   s.link.target_rate_bps = 2e6;
   s.link.handover_hysteresis_dB = 3.0;
   s.link.rate_step = 0.25;
+  s.link.handover.model = "a3";
+  s.link.handover.l1_period_s = 0.01;
+  s.link.handover.l3_period_s = 0.1 + 0.2;  // 0.30000000000000004
+  s.link.handover.filter_coefficient = 19;
+  s.link.handover.a3_offset_dB = -1.5;
+  s.link.handover.hysteresis_dB = 0.5;
+  s.link.handover.time_to_trigger_s = 0.48;
+  s.link.handover.preparation_s = 0.1;
+  s.link.handover.execution_s = 0.03;
+  s.link.handover.ping_pong_s = 2.0;
+  s.link.handover.measured_cells = 16;
+  s.link.handover.fading = false;
+  s.link.handover.los_state_distance_m = 25.0;
+  s.link.handover.rlf.enabled = false;
+  s.link.handover.rlf.q_out_dB = -10.0;
+  s.link.handover.rlf.q_in_dB = -4.0;
+  s.link.handover.rlf.n310 = 20;
+  s.link.handover.rlf.n311 = 10;
+  s.link.handover.rlf.t310_s = 2.0;
+  s.link.handover.rlf.reestablishment_s = 0.25;
   s.uav.altitude_m = 299.99999999999994;  // the double just below 300
   s.uav.v_min_mps = 2.0;
   s.uav.v_max_mps = 25.0;
@@ -73,12 +93,15 @@ Scenario unusual_scenario() {
   s.learning.beta_d = 0.0;
   s.learning.beta_h = 5.0;
   s.learning.beta_p = 0.5;
+  s.learning.beta_hof = 3.0;
+  s.learning.beta_pp = 0.125;
   s.learning.c = 1.4142135623730951;
   s.learning.window_segments = 20;
   s.learning.discount = 0.99;
   s.learning.objective_weights = {0.1, 0.2, 0.3, 0.4};
   s.radio_map.enabled = false;
   s.radio_map.step_m = 5.0;
+  s.radio_map.refine = false;
   s.radio_map.cache_dir = "true";  // a word other YAML readers would take for a boolean
   return s;
 }
@@ -144,6 +167,12 @@ TEST(ScenarioToYaml, LayoutMatchesPaperYaml) {
   EXPECT_NE(yaml.find("  a_max_mps2: 5\n  power:\n    blade_profile_power_W: 79.856\n"),
             std::string::npos);
   EXPECT_NE(yaml.find("  objective_weights: [0.25, 0.25, 0.25, 0.25]\n"), std::string::npos);
+  EXPECT_NE(yaml.find("  rate_step: 0.75\n  handover:\n    model: ideal\n"), std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("    los_state_distance_m: 50\n    rlf:\n      enabled: true\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("      reestablishment_s: 0.5\n\nuav:\n"), std::string::npos) << yaml;
 }
 
 TEST(ScenarioToYaml, NumbersUseTheShortestExactText) {

@@ -6,6 +6,8 @@
 
 #include <functional>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "config_test_support.hpp"
 #include "skylink/config/load_scenario.hpp"
@@ -107,6 +109,87 @@ const RuleCase kRules[] = {
      "link.handover_hysteresis_dB"},
     {"rate_step_zero", [](Scenario& s) { s.link.rate_step = 0.0; }, "link.rate_step"},
     {"rate_step_high", [](Scenario& s) { s.link.rate_step = 2.5; }, "link.rate_step"},
+    {"handover_model_unknown", [](Scenario& s) { s.link.handover.model = "a4"; },
+     "link.handover.model"},
+    {"l1_period_zero", [](Scenario& s) { s.link.handover.l1_period_s = 0.0; },
+     "link.handover.l1_period_s"},
+    {"l1_period_high", [](Scenario& s) { s.link.handover.l1_period_s = 1.5; },
+     "link.handover.l1_period_s"},
+    {"l3_period_below_l1", [](Scenario& s) { s.link.handover.l3_period_s = 0.02; },
+     "link.handover.l3_period_s"},
+    {"l3_period_high", [](Scenario& s) { s.link.handover.l3_period_s = 10.4; },
+     "link.handover.l3_period_s"},
+    // 0.1 s / 0.04 s = 2.5 L1 periods.
+    {"l3_period_not_a_multiple", [](Scenario& s) { s.link.handover.l3_period_s = 0.1; },
+     "link.handover.l3_period_s"},
+    {"filter_coefficient_10", [](Scenario& s) { s.link.handover.filter_coefficient = 10; },
+     "link.handover.filter_coefficient"},
+    {"filter_coefficient_negative", [](Scenario& s) { s.link.handover.filter_coefficient = -1; },
+     "link.handover.filter_coefficient"},
+    {"filter_coefficient_21", [](Scenario& s) { s.link.handover.filter_coefficient = 21; },
+     "link.handover.filter_coefficient"},
+    {"a3_offset_low", [](Scenario& s) { s.link.handover.a3_offset_dB = -15.5; },
+     "link.handover.a3_offset_dB"},
+    {"a3_offset_high", [](Scenario& s) { s.link.handover.a3_offset_dB = 15.5; },
+     "link.handover.a3_offset_dB"},
+    {"a3_hysteresis_negative", [](Scenario& s) { s.link.handover.hysteresis_dB = -0.5; },
+     "link.handover.hysteresis_dB"},
+    {"a3_hysteresis_high", [](Scenario& s) { s.link.handover.hysteresis_dB = 15.5; },
+     "link.handover.hysteresis_dB"},
+    {"time_to_trigger_not_in_set", [](Scenario& s) { s.link.handover.time_to_trigger_s = 0.05; },
+     "link.handover.time_to_trigger_s"},
+    {"time_to_trigger_above_set", [](Scenario& s) { s.link.handover.time_to_trigger_s = 10.24; },
+     "link.handover.time_to_trigger_s"},
+    {"preparation_negative", [](Scenario& s) { s.link.handover.preparation_s = -0.01; },
+     "link.handover.preparation_s"},
+    {"execution_high", [](Scenario& s) { s.link.handover.execution_s = 1.5; },
+     "link.handover.execution_s"},
+    {"ping_pong_negative", [](Scenario& s) { s.link.handover.ping_pong_s = -1.0; },
+     "link.handover.ping_pong_s"},
+    {"measured_cells_zero", [](Scenario& s) { s.link.handover.measured_cells = 0; },
+     "link.handover.measured_cells"},
+    {"measured_cells_33", [](Scenario& s) { s.link.handover.measured_cells = 33; },
+     "link.handover.measured_cells"},
+    {"los_state_distance_zero", [](Scenario& s) { s.link.handover.los_state_distance_m = 0.0; },
+     "link.handover.los_state_distance_m"},
+    // A bad Qout is reported once; Qin is then checked against its own range only.
+    {"q_out_positive", [](Scenario& s) { s.link.handover.rlf.q_out_dB = 0.5; },
+     "link.handover.rlf.q_out_dB"},
+    {"q_in_equal_to_q_out", [](Scenario& s) { s.link.handover.rlf.q_in_dB = -8.0; },
+     "link.handover.rlf.q_in_dB"},
+    {"q_in_below_q_out", [](Scenario& s) { s.link.handover.rlf.q_in_dB = -9.0; },
+     "link.handover.rlf.q_in_dB"},
+    {"q_in_high", [](Scenario& s) { s.link.handover.rlf.q_in_dB = 10.5; },
+     "link.handover.rlf.q_in_dB"},
+    {"n310_5", [](Scenario& s) { s.link.handover.rlf.n310 = 5; }, "link.handover.rlf.n310"},
+    {"n310_zero", [](Scenario& s) { s.link.handover.rlf.n310 = 0; }, "link.handover.rlf.n310"},
+    {"n311_7", [](Scenario& s) { s.link.handover.rlf.n311 = 7; }, "link.handover.rlf.n311"},
+    {"n311_zero", [](Scenario& s) { s.link.handover.rlf.n311 = 0; }, "link.handover.rlf.n311"},
+    {"n311_20", [](Scenario& s) { s.link.handover.rlf.n311 = 20; }, "link.handover.rlf.n311"},
+    {"t310_not_in_set", [](Scenario& s) { s.link.handover.rlf.t310_s = 0.3; },
+     "link.handover.rlf.t310_s"},
+    {"reestablishment_negative", [](Scenario& s) { s.link.handover.rlf.reestablishment_s = -0.1; },
+     "link.handover.rlf.reestablishment_s"},
+    // The a3 model's fading sums 2m squared Gaussians: m a multiple of 0.5, at most 10.
+    {"a3_fading_nakagami_los_2_3",
+     [](Scenario& s) {
+       s.link.handover.model = "a3";
+       s.channel.nakagami_m_los = 2.3;
+     },
+     "channel.nakagami_m_los"},
+    {"a3_fading_nakagami_nlos_10_5",
+     [](Scenario& s) {
+       s.link.handover.model = "a3";
+       s.channel.nakagami_m_nlos = 10.5;
+     },
+     "channel.nakagami_m_nlos"},
+    // 10 000 m at 0.001 m/s is 1e7 s: 2.5e8 L1 steps of 0.04 s, above the 1e8 guard.
+    {"a3_too_many_l1_steps",
+     [](Scenario& s) {
+       s.link.handover.model = "a3";
+       s.uav.v_min_mps = 0.001;
+     },
+     "link.handover.l1_period_s"},
     {"altitude_20", [](Scenario& s) { s.uav.altitude_m = 20.0; }, "uav.altitude_m"},
     {"altitude_at_lower_end", [](Scenario& s) { s.uav.altitude_m = kMinAltitude_m; },
      "uav.altitude_m"},
@@ -205,6 +288,141 @@ TEST(ValidateScenario, BoundaryValuesAreAccepted) {
   s.radio_map.step_m = 1000.0;
   const FieldErrors errors = validate_scenario(s);
   EXPECT_TRUE(errors.empty()) << format_errors(errors);
+}
+
+TEST(ValidateScenario, HandoverBoundaryValuesAreAccepted) {
+  // Each edit on its own scenario: some of them exclude each other.
+  const std::vector<std::pair<const char*, std::function<void(HandoverConfig&)>>> edges = {
+      {"model a3", [](HandoverConfig& h) { h.model = "a3"; }},
+      {"l1 0.001, l3 10",
+       [](HandoverConfig& h) {
+         h.l1_period_s = 0.001;
+         h.l3_period_s = 10.0;
+       }},
+      {"l1 1, l3 = l1",
+       [](HandoverConfig& h) {
+         h.l1_period_s = 1.0;
+         h.l3_period_s = 1.0;
+       }},
+      {"l3 0.12 = 3 x 0.04", [](HandoverConfig& h) { h.l3_period_s = 0.12; }},
+      {"k 0", [](HandoverConfig& h) { h.filter_coefficient = 0; }},
+      {"k 9", [](HandoverConfig& h) { h.filter_coefficient = 9; }},
+      {"k 11", [](HandoverConfig& h) { h.filter_coefficient = 11; }},
+      {"k 19", [](HandoverConfig& h) { h.filter_coefficient = 19; }},
+      {"offset -15", [](HandoverConfig& h) { h.a3_offset_dB = -15.0; }},
+      {"offset 15", [](HandoverConfig& h) { h.a3_offset_dB = 15.0; }},
+      {"hysteresis 15", [](HandoverConfig& h) { h.hysteresis_dB = 15.0; }},
+      {"ttt 0", [](HandoverConfig& h) { h.time_to_trigger_s = 0.0; }},
+      {"ttt 0.064", [](HandoverConfig& h) { h.time_to_trigger_s = 0.064; }},
+      {"ttt 5.12", [](HandoverConfig& h) { h.time_to_trigger_s = 5.12; }},
+      {"no delays",
+       [](HandoverConfig& h) {
+         h.preparation_s = 0.0;
+         h.execution_s = 0.0;
+         h.ping_pong_s = 0.0;
+       }},
+      {"longest delays",
+       [](HandoverConfig& h) {
+         h.preparation_s = 1.0;
+         h.execution_s = 1.0;
+         h.ping_pong_s = 10.0;
+       }},
+      {"1 measured cell", [](HandoverConfig& h) { h.measured_cells = 1; }},
+      {"32 measured cells", [](HandoverConfig& h) { h.measured_cells = 32; }},
+      {"los distance 1000", [](HandoverConfig& h) { h.los_state_distance_m = 1000.0; }},
+      {"q_out -20, q_in 10",
+       [](HandoverConfig& h) {
+         h.rlf.q_out_dB = -20.0;
+         h.rlf.q_in_dB = 10.0;
+       }},
+      {"q_out 0, q_in 0.001",
+       [](HandoverConfig& h) {
+         h.rlf.q_out_dB = 0.0;
+         h.rlf.q_in_dB = 1e-3;
+       }},
+      {"n310 20, n311 10",
+       [](HandoverConfig& h) {
+         h.rlf.n310 = 20;
+         h.rlf.n311 = 10;
+       }},
+      {"n310 6, n311 5",
+       [](HandoverConfig& h) {
+         h.rlf.n310 = 6;
+         h.rlf.n311 = 5;
+       }},
+      {"t310 0", [](HandoverConfig& h) { h.rlf.t310_s = 0.0; }},
+      {"t310 2", [](HandoverConfig& h) { h.rlf.t310_s = 2.0; }},
+      {"reestablishment 0", [](HandoverConfig& h) { h.rlf.reestablishment_s = 0.0; }},
+      {"reestablishment 10", [](HandoverConfig& h) { h.rlf.reestablishment_s = 10.0; }},
+  };
+  for (const auto& [name, edit] : edges) {
+    Scenario s;
+    edit(s.link.handover);
+    const FieldErrors errors = validate_scenario(s);
+    EXPECT_TRUE(errors.empty()) << name << ":\n" << format_errors(errors);
+  }
+}
+
+TEST(ValidateScenario, NakagamiRuleHoldsOnlyForA3WithFading) {
+  Scenario s;
+  s.channel.nakagami_m_los = 2.3;
+  s.channel.nakagami_m_nlos = 0.75;
+  EXPECT_TRUE(validate_scenario(s).empty()) << "the ideal model takes any m >= 0.5";
+  s.link.handover.model = "a3";
+  s.link.handover.fading = false;
+  EXPECT_TRUE(validate_scenario(s).empty()) << "a3 without fading uses no m";
+  s.link.handover.fading = true;
+  const FieldErrors errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 2u) << format_errors(errors);
+  EXPECT_EQ(find_error(errors, "channel.nakagami_m_los")->to_string(),
+            "channel.nakagami_m_los: got 2.3, allowed a multiple of 0.5 up to 10 with "
+            "link.handover.model a3 and fading on");
+  EXPECT_TRUE(has_error(errors, "channel.nakagami_m_nlos"));
+  s.channel.nakagami_m_los = 10.0;
+  s.channel.nakagami_m_nlos = 0.5;
+  EXPECT_TRUE(validate_scenario(s).empty()) << format_errors(validate_scenario(s));
+}
+
+TEST(ValidateScenario, L1StepGuardHoldsOnlyForA3) {
+  Scenario s;
+  s.uav.v_min_mps = 0.001;
+  EXPECT_TRUE(validate_scenario(s).empty()) << format_errors(validate_scenario(s));
+  s.link.handover.model = "a3";
+  const FieldErrors errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 1u) << format_errors(errors);
+  EXPECT_EQ(errors[0].to_string(),
+            "link.handover.l1_period_s: got 0.04, allowed >= 0.1 for this mission.path_length_m "
+            "and uav.v_min_mps (at most 1e+08 measurement steps)");
+  // 1e7 s in steps of 0.2 s: 5e7 steps.
+  s.link.handover.l1_period_s = 0.2;
+  EXPECT_TRUE(validate_scenario(s).empty()) << format_errors(validate_scenario(s));
+}
+
+TEST(ValidateScenario, HandoverMessagesNameFieldValueAndRange) {
+  Scenario s;
+  s.link.handover.l3_period_s = 0.1;
+  s.link.handover.filter_coefficient = 10;
+  s.link.handover.time_to_trigger_s = 0.05;
+  s.link.handover.rlf.q_in_dB = -8.0;
+  s.link.handover.rlf.n310 = 5;
+  s.link.handover.rlf.t310_s = 0.3;
+  const FieldErrors errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 6u) << format_errors(errors);
+  EXPECT_EQ(find_error(errors, "link.handover.l3_period_s")->to_string(),
+            "link.handover.l3_period_s: got 0.1, allowed a whole multiple of "
+            "link.handover.l1_period_s (0.04)");
+  EXPECT_EQ(find_error(errors, "link.handover.filter_coefficient")->to_string(),
+            "link.handover.filter_coefficient: got 10, allowed one of {0, 1, ..., 9, 11, 13, 15, "
+            "17, 19} (TS 36.331)");
+  EXPECT_EQ(find_error(errors, "link.handover.time_to_trigger_s")->to_string(),
+            "link.handover.time_to_trigger_s: got 0.05, allowed one of {0, 0.04, 0.064, 0.08, "
+            "0.1, 0.128, 0.16, 0.256, 0.32, 0.48, 0.512, 0.64, 1.024, 1.28, 2.56, 5.12}");
+  EXPECT_EQ(find_error(errors, "link.handover.rlf.q_in_dB")->to_string(),
+            "link.handover.rlf.q_in_dB: got -8, allowed (-8, 10]");
+  EXPECT_EQ(find_error(errors, "link.handover.rlf.n310")->to_string(),
+            "link.handover.rlf.n310: got 5, allowed one of {1, 2, 3, 4, 6, 8, 10, 20} (TS 36.331)");
+  EXPECT_EQ(find_error(errors, "link.handover.rlf.t310_s")->to_string(),
+            "link.handover.rlf.t310_s: got 0.3, allowed one of {0, 0.05, 0.1, 0.2, 0.5, 1, 2}");
 }
 
 TEST(ValidateScenario, WeightsMayMissOneByLessThan1e9) {
@@ -318,9 +536,11 @@ TEST(ValidateScenario, NonFiniteValuesAreRefusedInEveryNumericField) {
     }
     numeric_keys += numeric ? 1 : 0;
   }
-  // 56 keys less the 12 that take no float: layout, cells_csv, prb_total, elements, array_gain,
-  // prb_uav, segments, boundary, seed, window_segments, enabled, cache_dir; so 44.
-  EXPECT_EQ(numeric_keys, 44);
+  // 79 keys less the 20 that take no float: layout, cells_csv, prb_total, elements, array_gain,
+  // prb_uav, link.handover's model, filter_coefficient, measured_cells, fading, and rlf's
+  // enabled, n310, n311, segments, boundary, seed, window_segments, radio_map's enabled,
+  // refine and cache_dir; so 59.
+  EXPECT_EQ(numeric_keys, 59);
 }
 
 }  // namespace
