@@ -64,6 +64,10 @@ void HandoverProcedure::step(double t_s, std::span<const CellMeasurement> cells)
   if (phase_ == Phase::kReestablishing && t_s >= reestablish_at_s_ - kInstantSlack_s) {
     reestablish(t_s, cells);
   }
+  // T310 is a timer: it expires at the first instant after it, not at an L3 instant.
+  if (t310_started_s_ >= 0.0 && t_s - t310_started_s_ >= config_.rlf.t310_s - kInstantSlack_s) {
+    fail(t_s);
+  }
   if (++l1_count_ >= l1_per_l3_) {
     l1_count_ = 0;
     l3_instant(t_s);
@@ -100,6 +104,7 @@ void HandoverProcedure::monitor_radio_link(double t_s) {
   } else if (in_sync_ >= config_.rlf.n311) {
     t310_started_s_ = -1.0;
   }
+  // A T310 of 0 expires the instant it starts.
   if (t310_started_s_ >= 0.0 && t_s - t310_started_s_ >= config_.rlf.t310_s - kInstantSlack_s) {
     fail(t_s);
   }
@@ -131,6 +136,13 @@ void HandoverProcedure::evaluate_a3(double t_s) {
 
 void HandoverProcedure::execute(double t_s) {
   const Track* target = find(target_);
+  if (!config_.rlf.enabled && target == nullptr) {
+    // Without link monitoring nothing fails: a target no longer measured cancels the handover.
+    target_ = -1;
+    phase_ = Phase::kConnected;
+    clear_a3();
+    return;
+  }
   const bool target_fails = target == nullptr || (config_.rlf.enabled &&
                                                   to_dBm(target->last_sinr) < config_.rlf.q_out_dB);
   if (target_fails) {
@@ -146,6 +158,9 @@ void HandoverProcedure::execute(double t_s) {
   serving_ = target_;
   target_ = -1;
   phase_ = Phase::kConnected;
+  // The period's SINR average is the new cell's from here.
+  serving_sinr_sum_ = 0.0;
+  serving_sinr_samples_ = 0;
   // TS 36.331 5.3.5.4: a handover stops T310.
   t310_started_s_ = -1.0;
   out_of_sync_ = in_sync_ = 0;
@@ -166,6 +181,7 @@ void HandoverProcedure::fail(double t_s) {
   }
   serving_ = -1;
   target_ = -1;
+  previous_cell_ = -1;  // a ping-pong is a return by handover, not by re-establishment
   phase_ = Phase::kReestablishing;
   reestablish_at_s_ = t_s + config_.rlf.reestablishment_s;
   t310_started_s_ = -1.0;
@@ -179,6 +195,8 @@ void HandoverProcedure::reestablish(double t_s, std::span<const CellMeasurement>
                return a.rsrp_mW < b.rsrp_mW;
              })->cell;
   phase_ = Phase::kConnected;
+  serving_sinr_sum_ = 0.0;
+  serving_sinr_samples_ = 0;
   interruption_end_s_ = t_s;
 }
 
