@@ -24,6 +24,10 @@ msg::LinkKpi to_dds_kpi(std::uint32_t uav_id, const SegmentResult& segment, doub
   kpi.rho_d(segment.rho_d);
   kpi.ho_count_segment(segment.ho_count);
   kpi.ho_count_total(segment.ho_total);
+  kpi.ho_failures_segment(segment.ho_failures);
+  kpi.rlf_count_segment(segment.rlf_count);
+  kpi.ping_pongs_segment(segment.ping_pongs);
+  kpi.interruption_s(segment.interruption_s);
   kpi.mean_power_W(segment.mean_power_W);
   kpi.energy_J(segment.energy_J);
   kpi.duration_s(segment.duration_s);
@@ -49,9 +53,15 @@ SegmentResult to_core_segment(const msg::LinkKpi& kpi, const CommandedSegment& c
   segment.disconnected_s = kpi.rho_d() * kpi.duration_s();
   segment.ho_count = kpi.ho_count_segment();
   segment.ho_total = kpi.ho_count_total();
+  segment.ho_failures = kpi.ho_failures_segment();
+  segment.rlf_count = kpi.rlf_count_segment();
+  segment.ping_pongs = kpi.ping_pongs_segment();
+  segment.interruption_s = kpi.interruption_s();
   segment.mean_sinr_dB = kpi.mean_sinr_dB();
   segment.mean_rate_bps = kpi.mean_rate_bps();
-  segment.serving_cells = {kpi.serving_cell()};
+  // NO_CELL: no cell served in the segment (the a3 model re-establishing after a radio link
+  // failure), which core records as no serving cell, not as a cell id.
+  if (kpi.serving_cell() != msg::NO_CELL) segment.serving_cells = {kpi.serving_cell()};
   segment.end_position = {kpi.x_m(), kpi.y_m()};
   segment.done = kpi.done();
   return segment;

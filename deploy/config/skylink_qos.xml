@@ -363,7 +363,7 @@
          Batched delivery (batch.idl): skylink/link_kpi_batch (service -> agent) and
          skylink/speed_command_batch (agent -> service), one instance per batch (an agent
          process's batch_id), one sample per round carrying up to MAX_BATCH_UAVS (256)
-         entries, about 33 KiB full (batch.idl says why not more).
+         entries, about 38 KiB full (batch.idl says why not more).
          RELIABLE + VOLATILE, as the per-UAV KPI and command topics they replace.
          KEEP_ALL within 256 samples per batch, on writers and readers: a batch carries many
          UAVs' segments, so no sample may replace an older one (KEEP_LAST would drop a whole
@@ -375,8 +375,8 @@
          to max_blocking_time (1 s) rather than drop a batch.
          No instance bound (0): the batches are bounded by the UAVs the service serves.
          DYNAMIC_REUSABLE memory: a sample is allocated at its own size (many are below the
-         type's 33 KiB bound) and reused; preallocating the bound for 256 slots would cost
-         8 MiB per endpoint.
+         type's 38 KiB bound) and reused; preallocating the bound for 256 slots would cost
+         9.5 MiB per endpoint.
          SYNCHRONOUS publish mode, as for the per-UAV topics (a sample is never fragmented).
          ================================================================================ -->
     <data_writer profile_name="skylink_link_kpi_batch_writer">

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -90,12 +91,20 @@ TEST(AgentApp, WritesSkylinkFlyOutputsAndTheFleetFiles) {
   const auto reference = lines_of(dir + "/reference_segments.csv");
   ASSERT_EQ(segments.size(), 7U);  // header + 6 segments
   EXPECT_EQ(segments[0], reference[0]);
-  // Column 1 (arm) and 15 (reward) of every row are the same text: the same doubles.
+  // The arm and reward columns of every row are the same text: the same doubles.
+  const auto header = split_csv_line(segments[0]);
+  auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t arm = column("arm"), reward = column("reward");
+  ASSERT_LT(arm, header.size());
+  ASSERT_LT(reward, header.size());
   for (std::size_t k = 1; k < segments.size(); ++k) {
     const auto got = split_csv_line(segments[k]);
     const auto want = split_csv_line(reference[k]);
-    EXPECT_EQ(got[1], want[1]) << "segment " << k - 1;
-    EXPECT_EQ(got[15], want[15]) << "segment " << k - 1;
+    ASSERT_EQ(got.size(), header.size()) << "segment " << k - 1;
+    EXPECT_EQ(got[arm], want[arm]) << "segment " << k - 1;
+    EXPECT_EQ(got[reward], want[reward]) << "segment " << k - 1;
   }
 
   std::ifstream in(uav2 + "/summary.json");

@@ -37,6 +37,10 @@ msg::LinkKpi make_link_kpi(std::uint32_t uav_id, const SegmentResult& r, const M
   k.rho_d(r.rho_d);
   k.ho_count_segment(r.ho_count);
   k.ho_count_total(r.ho_total);
+  k.ho_failures_segment(r.ho_failures);
+  k.rlf_count_segment(r.rlf_count);
+  k.ping_pongs_segment(r.ping_pongs);
+  k.interruption_s(r.interruption_s);
   k.mean_power_W(r.mean_power_W);
   k.energy_J(r.energy_J);
   k.duration_s(r.duration_s);

@@ -90,6 +90,45 @@ TEST_P(LearnerEquivalence, ArmsRewardsAndSummaryEqualRunMission) {
   }
 }
 
+// Under the a3 handover model the KPI carries the segment's handover failures, radio link
+// failures, ping-pongs and interruption time; the agent's run and summary hold them as core's
+// run_mission does. The model is tuned to have every kind of event on this short mission.
+TEST(LearnerA3, HandoverEventsReachTheAgentsRunAndSummary) {
+  Scenario scenario = small_scenario();
+  HandoverConfig& ho = scenario.link.handover;
+  ho.model = "a3";
+  ho.a3_offset_dB = 0.0;
+  ho.ping_pong_s = 10.0;
+  ho.rlf.q_out_dB = -3.0;
+  ho.rlf.q_in_dB = -1.0;
+  ho.rlf.t310_s = 0.2;
+  const AgentProfile profile = make_agent_profile(scenario, parse_policy_spec("ucb"));
+  const MissionWorld world(scenario);
+  const std::uint64_t seed = 4;
+  UavAgent agent(17, seed, profile);
+  Mission mission = world.make_mission(seed);
+  auto sampler = world.make_exact_sampler();
+  fly(agent, mission, *sampler, scenario);
+  ASSERT_EQ(agent.state(), UavState::done);
+
+  const MissionRun ref = reference_run(scenario, "ucb", seed);
+  const MissionRun& run = agent.run();
+  ASSERT_EQ(run.segments.size(), ref.segments.size());
+  for (std::size_t k = 0; k < ref.segments.size(); ++k) {
+    SCOPED_TRACE("segment " + std::to_string(k));
+    EXPECT_EQ(run.segments[k].ho_failures, ref.segments[k].ho_failures);
+    EXPECT_EQ(run.segments[k].rlf_count, ref.segments[k].rlf_count);
+    EXPECT_EQ(run.segments[k].ping_pongs, ref.segments[k].ping_pongs);
+    EXPECT_EQ(run.segments[k].interruption_s, ref.segments[k].interruption_s);
+  }
+  EXPECT_GT(ref.summary.ho_failures + ref.summary.rlfs, 0u) << "no event: the test proves nothing";
+  EXPECT_GT(ref.summary.ping_pongs, 0u) << "no ping-pong: the test proves nothing";
+  EXPECT_EQ(run.summary.ho_failures, ref.summary.ho_failures);
+  EXPECT_EQ(run.summary.rlfs, ref.summary.rlfs);
+  EXPECT_EQ(run.summary.ping_pongs, ref.summary.ping_pongs);
+  EXPECT_EQ(run.summary.interruption_s, ref.summary.interruption_s);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllPolicies, LearnerEquivalence,
                          ::testing::Values("ucb", "random", "fixed:7", "swucb", "ducb", "thompson"),
                          [](const auto& param_info) {
@@ -198,6 +237,19 @@ TEST_F(LearnerProtocol, RangeBoundsAreInclusiveWithinOneNanometrePerSecond) {
   ASSERT_EQ(agent.on_kpi(k), KpiOutcome::command);
   EXPECT_EQ(agent.next_command()->speed_mps, 4.0);
   EXPECT_EQ(agent.next_command()->segment_index, 1U);
+}
+
+TEST_F(LearnerProtocol, NoServingCellAtTheSegmentEndIsTaken) {
+  // The a3 model: a UAV re-establishing after a radio link failure may have no cell.
+  ASSERT_TRUE(agent.on_status(accepted(scenario)));
+  msg::LinkKpi k = kpi_for_command();
+  k.serving_cell(msg::NO_CELL);
+  k.rlf_count_segment(1);
+  k.interruption_s(0.5);
+  ASSERT_EQ(agent.on_kpi(k), KpiOutcome::command) << agent.failure().reason;
+  EXPECT_TRUE(agent.run().segments.back().serving_cells.empty());
+  EXPECT_EQ(agent.run().segments.back().rlf_count, 1U);
+  EXPECT_EQ(agent.run().summary.rlfs, 1U);
 }
 
 TEST_F(LearnerProtocol, DoneFlagMustComeWithTheLastSegment) {

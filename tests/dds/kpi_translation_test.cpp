@@ -23,6 +23,10 @@ SegmentResult segment() {
   s.rho_d = 0.2;
   s.ho_count = 2;
   s.ho_total = 9;
+  s.ho_failures = 3;  // the a3 model's events: distinct, so that no two fields can be swapped
+  s.rlf_count = 5;
+  s.ping_pongs = 7;
+  s.interruption_s = 0.375;
   s.mean_sinr_dB = -1.5;
   s.mean_rate_bps = 3.25e5;
   s.serving_cells = {17, 4, 23};
@@ -44,6 +48,10 @@ TEST(KpiTranslation, EveryFieldOfTheSegment) {
   EXPECT_EQ(k.rho_d(), 0.2);
   EXPECT_EQ(k.ho_count_segment(), 2u);
   EXPECT_EQ(k.ho_count_total(), 9u);
+  EXPECT_EQ(k.ho_failures_segment(), 3u);
+  EXPECT_EQ(k.rlf_count_segment(), 5u);
+  EXPECT_EQ(k.ping_pongs_segment(), 7u);
+  EXPECT_EQ(k.interruption_s(), 0.375);
   EXPECT_EQ(k.mean_power_W(), 160.02);
   EXPECT_EQ(k.energy_J(), 2000.25);
   EXPECT_EQ(k.duration_s(), 12.5);
@@ -69,11 +77,27 @@ TEST(KpiTranslation, BackToTheAgentsSegmentResult) {
   EXPECT_EQ(s.mean_power_W, 160.02);
   EXPECT_EQ(s.ho_count, 2u);
   EXPECT_EQ(s.ho_total, 9u);
+  EXPECT_EQ(s.ho_failures, 3u);
+  EXPECT_EQ(s.rlf_count, 5u);
+  EXPECT_EQ(s.ping_pongs, 7u);
+  EXPECT_EQ(s.interruption_s, 0.375);
   EXPECT_EQ(s.duration_s, 12.5);
   EXPECT_EQ(s.disconnected_s, 0.2 * 12.5);
   EXPECT_EQ(s.serving_cells, std::vector<std::int32_t>{23});
   EXPECT_EQ(s.end_position.x_m, -120.5);
   EXPECT_FALSE(s.done);
+}
+
+TEST(KpiTranslation, NoCellComesBackAsNoServingCell) {
+  // Under the a3 model a UAV may have no cell for a whole segment (re-establishing after a
+  // radio link failure): the agent takes the KPI, with no cell id made up for it.
+  SegmentResult flown = segment();
+  flown.serving_cells.clear();
+  const msg::LinkKpi k = to_dds_kpi(42, flown, 150.0, {3.0, 11.0});
+  ASSERT_EQ(k.serving_cell(), msg::NO_CELL);
+  const SegmentResult s = to_core_segment(k, {6, 7.0, 5.0, 81.25});
+  EXPECT_TRUE(s.serving_cells.empty());
+  EXPECT_EQ(s.rlf_count, 5u);
 }
 
 TEST(KpiTranslation, NextSpeedRange) {

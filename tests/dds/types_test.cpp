@@ -78,6 +78,23 @@ TEST(TypeSupport, HotPathTypesArePlainAndEveryTypeIsBounded) {
   EXPECT_TRUE(msg::SpeedCommandPubSubType().is_bounded());
 }
 
+TEST(TypeSupport, KpiSizesAreTheDocumentedOnes) {
+  // The sizes batch.idl and docs/dds.md give: a LinkKpi of 145 bytes, 152 per entry of a
+  // sequence (its doubles realigned), a full LinkKpiBatch of 38,929 bytes, inside one UDP
+  // datagram with room for the RTPS headers.
+  EXPECT_EQ(msg::LinkKpi::getMaxCdrSerializedSize(0), 145u);
+  msg::LinkKpiBatch one;
+  one.kpis().resize(1);
+  msg::LinkKpiBatch full;
+  full.kpis().resize(msg::MAX_BATCH_UAVS);
+  const std::size_t full_size = msg::LinkKpiBatch::getCdrSerializedSize(full, 0);
+  EXPECT_EQ(full_size, msg::LinkKpiBatch::getMaxCdrSerializedSize(0));
+  EXPECT_EQ(full_size - msg::LinkKpiBatch::getCdrSerializedSize(one, 0),
+            (msg::MAX_BATCH_UAVS - 1) * 152u);
+  EXPECT_EQ(full_size, 38'929u);
+  EXPECT_LT(full_size, 60'000u);
+}
+
 TEST(TypeSupport, ReasonLongerThanItsBoundIsCut) {
   // string<256> is generated as fastrtps::fixed_string<256>, which truncates on assignment.
   msg::RegistrationStatus status;

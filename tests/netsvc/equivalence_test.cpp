@@ -85,6 +85,44 @@ TEST(NetsvcEquivalence, LongerMissionOnThePaperSpeedSet) {
   expect_flight_equals_reference(agent, scenario, 40, 77, ucb);
 }
 
+TEST(NetsvcEquivalence, A3HandoverModelKpisEqualTheOfflineRun) {
+  // The a3 model's events travel in the KPI: tuned (no A3 offset, a long T_pp, an early radio
+  // link failure) so that these short missions have handover failures, radio link failures,
+  // ping-pongs and interruptions.
+  Scenario scenario = small_scenario();
+  HandoverConfig& ho = scenario.link.handover;
+  ho.model = "a3";
+  ho.a3_offset_dB = 0.0;
+  ho.ping_pong_s = 10.0;
+  ho.rlf.q_out_dB = -3.0;
+  ho.rlf.q_in_dB = -1.0;
+  ho.rlf.t310_s = 0.2;
+  auto service = start_service(test_config(scenario));
+  TestAgent agent("agent");
+  ASSERT_TRUE(agent.wait_matched());
+  const PolicySpec ucb = parse_policy_spec("ucb");
+  for (std::uint32_t id : {1u, 2u, 3u}) {
+    agent.fly(registration_for(scenario, id, 40 + id), PilotSpec{scenario, ucb});
+  }
+  for (std::uint32_t id : {1u, 2u, 3u}) ASSERT_TRUE(agent.wait_done(id, kWait)) << id;
+  std::uint64_t failures = 0, rlfs = 0, ping_pongs = 0;
+  double interruption_s = 0.0;
+  for (std::uint32_t id : {1u, 2u, 3u}) {
+    expect_flight_equals_reference(agent, scenario, id, 40 + id, ucb);
+    for (const msg::LinkKpi& k : agent.flights(id).at(0).kpis) {
+      failures += k.ho_failures_segment();
+      rlfs += k.rlf_count_segment();
+      ping_pongs += k.ping_pongs_segment();
+      interruption_s += k.interruption_s();
+    }
+  }
+  // Without events the equality above would hold for fields that never travel.
+  EXPECT_GT(failures, 0u);
+  EXPECT_GT(rlfs, 0u);
+  EXPECT_GT(ping_pongs, 0u);
+  EXPECT_GT(interruption_s, 0.0);
+}
+
 TEST(NetsvcEquivalence, RealtimeClockGivesTheSameKpis) {
   const Scenario scenario = small_scenario();
   NetsvcConfig config = test_config(scenario);

@@ -49,6 +49,10 @@ void expect_same_kpi(const msg::LinkKpi& a, const msg::LinkKpi& e) {
   EXPECT_EQ(a.rho_d(), e.rho_d()) << "segment " << k;
   EXPECT_EQ(a.ho_count_segment(), e.ho_count_segment()) << "segment " << k;
   EXPECT_EQ(a.ho_count_total(), e.ho_count_total()) << "segment " << k;
+  EXPECT_EQ(a.ho_failures_segment(), e.ho_failures_segment()) << "segment " << k;
+  EXPECT_EQ(a.rlf_count_segment(), e.rlf_count_segment()) << "segment " << k;
+  EXPECT_EQ(a.ping_pongs_segment(), e.ping_pongs_segment()) << "segment " << k;
+  EXPECT_EQ(a.interruption_s(), e.interruption_s()) << "segment " << k;
   EXPECT_EQ(a.mean_power_W(), e.mean_power_W()) << "segment " << k;
   EXPECT_EQ(a.energy_J(), e.energy_J()) << "segment " << k;
   EXPECT_EQ(a.duration_s(), e.duration_s()) << "segment " << k;

@@ -53,6 +53,10 @@ msg::LinkKpi make_kpi(std::uint32_t uav_id, std::uint32_t segment_index) {
   k.rho_d(0.125);
   k.ho_count_segment(2);
   k.ho_count_total(17);
+  k.ho_failures_segment(3);
+  k.rlf_count_segment(5);
+  k.ping_pongs_segment(7);
+  k.interruption_s(0.625);
   k.mean_power_W(160.5);
   k.energy_J(8025.0);
   k.duration_s(50.0);

@@ -46,10 +46,11 @@ struct CommandedSegment {
 
 // The agent's view of a LinkKpi as a SegmentResult: the one translation KPI -> core of the
 // agent side. Carried over: index, duration, distance, energy, mean power, rho_D, handovers
-// (segment and total), mean SINR and rate, end position, done; from `commanded`: arm, speed,
+// (segment and total), the a3 model's handover failures, radio link failures, ping-pongs and
+// interruption time, mean SINR and rate, end position, done; from `commanded`: arm, speed,
 // entry speed, start time. Rebuilt: disconnected_s = rho_D * duration (the KPI carries rho_D,
 // not T_D; may differ from the service's own sum in the last bit), serving_cells =
-// {serving_cell} (only the end cell travels).
+// {serving_cell} (only the end cell travels; empty for NO_CELL).
 SegmentResult to_core_segment(const msg::LinkKpi& kpi, const CommandedSegment& commanded);
 
 // The arm whose speed equals speed_mps within kSpeedTolerance_mps (the nearest one if
