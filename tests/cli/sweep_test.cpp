@@ -40,9 +40,15 @@ TEST_F(CliSweep, RowsPerValueAndPolicyIdenticalForAnyThreadCount) {
   EXPECT_EQ(h[1], "value");
   EXPECT_EQ(h[2], "policy");
   EXPECT_EQ(h[3], "runs");
-  EXPECT_EQ(h[h.size() - 3], "f");
-  for (const char* pi : {"speed_mps", "travel_time_s", "mean_power_W", "disconnected_s",
-                         "ho_rate_per_s", "energy_J"}) {
+  const auto column = [&h](const std::string& name) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  ASSERT_LT(column("f"), h.size());
+  EXPECT_EQ(column("f_lo"), column("f") + 1);
+  EXPECT_EQ(column("f_hi"), column("f") + 2);
+  for (const char* pi :
+       {"speed_mps", "travel_time_s", "mean_power_W", "disconnected_s", "ho_rate_per_s", "energy_J",
+        "ho_failures", "rlfs", "ping_pongs", "interruption_s"}) {
     EXPECT_NE(std::find(h.begin(), h.end(), std::string(pi) + "_mean"), h.end()) << pi;
     EXPECT_NE(std::find(h.begin(), h.end(), std::string(pi) + "_ci95"), h.end()) << pi;
   }
@@ -55,10 +61,38 @@ TEST_F(CliSweep, RowsPerValueAndPolicyIdenticalForAnyThreadCount) {
     EXPECT_EQ(rows[k][2], policies[(k - 1) % 3]);
     EXPECT_EQ(rows[k][3], "4");
     if (rows[k][2] == "random") {  // the benchmark against itself
-      EXPECT_EQ(rows[k][h.size() - 3], "1");
-      EXPECT_EQ(rows[k][h.size() - 2], "1");
-      EXPECT_EQ(rows[k][h.size() - 1], "1");
+      EXPECT_EQ(rows[k][column("f")], "1");
+      EXPECT_EQ(rows[k][column("f_lo")], "1");
+      EXPECT_EQ(rows[k][column("f_hi")], "1");
     }
+    // The ideal model has none of the a3 events.
+    for (const char* pi :
+         {"ho_failures_mean", "rlfs_mean", "ping_pongs_mean", "interruption_s_mean"}) {
+      EXPECT_EQ(rows[k][column(pi)], "0") << pi;
+    }
+  }
+
+  // runs.csv: every mission, and its means are sweep.csv's.
+  const auto runs = parse_csv_text(read_text(path("t1/runs.csv")));
+  ASSERT_EQ(runs.size(), 1u + 2u * 3u * 4u);
+  const auto& rh = runs[0];
+  const auto run_column = [&rh](const std::string& name) {
+    return static_cast<std::size_t>(std::find(rh.begin(), rh.end(), name) - rh.begin());
+  };
+  ASSERT_LT(run_column("travel_time_s"), rh.size());
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    double sum_s = 0.0;
+    int n = 0;
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+      if (runs[r][run_column("value")] == rows[k][1] &&
+          runs[r][run_column("policy")] == rows[k][2]) {
+        sum_s += std::stod(runs[r][run_column("travel_time_s")]);
+        ++n;
+      }
+    }
+    ASSERT_EQ(n, 4) << "row " << k;
+    EXPECT_NEAR(sum_s / n, std::stod(rows[k][column("travel_time_s_mean")]), 1e-9 * sum_s)
+        << "row " << k;
   }
 }
 
@@ -87,6 +121,14 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, CliSweepBadInput,
     ::testing::Values(
         BadSweep{"UnknownParam", {"--param", "beta_x", "--values", "1", "--runs", "2"}, "--param"},
+        // A scenario parameter's value is checked as that key, and the error names both.
+        BadSweep{"AltitudeOutOfRange",
+                 {"--param", "uav.altitude_m", "--values", "150,20", "--runs", "2"},
+                 "--values (uav.altitude_m)"},
+        BadSweep{
+            "TimeToTriggerNotInTheSet",
+            {"--param", "link.handover.time_to_trigger_s", "--values", "0.16,0.2", "--runs", "2"},
+            "--values (link.handover.time_to_trigger_s)"},
         BadSweep{
             "WeightsSumTo0_9",
             {"--param", "beta_v", "--values", "1", "--runs", "2", "--weights", "0.3,0.3,0.2,0.1"},

@@ -11,4 +11,5 @@ skylink_add_test(mission_test
   segment_bookkeeping_test.cpp
   segment_energy_test.cpp
   segment_learner_test.cpp
+  sweep_scenario_param_test.cpp
   ucb_mission_test.cpp)
