@@ -74,6 +74,23 @@ TEST_F(RewardByHand, MatchesTheEquation) {
   EXPECT_NEAR(reward_.reward(segment(8.0, 0.5, 300.0), 10.0), -1.4143012222579607, 1e-12);
 }
 
+TEST_F(RewardByHand, HandoverFailuresAndPingPongsCostOnlyWhenWeighted) {
+  SegmentResult s = segment(6.0, 0.25, 500.0);
+  s.ho_failures = 2;
+  s.ping_pongs = 3;
+  // beta_hof = beta_pp = 0 (the default): the paper's reward, bit for bit.
+  EXPECT_EQ(reward_.reward(s, 1.5), reward_.reward(segment(6.0, 0.25, 500.0), 1.5));
+  LearningConfig weighted = betas();
+  weighted.beta_hof = 0.25;
+  weighted.beta_pp = 0.1;
+  const RewardFunction r(weighted, speeds_, power_);
+  // 0.4091548729495015 - 0.25 * 2 - 0.1 * 3, whatever the speed.
+  EXPECT_NEAR(r.reward(s, 1.5), 0.4091548729495015 - 0.5 - 0.3, 1e-12);
+  s.speed_mps = 2.0;
+  s.mean_power_W = 108.12;
+  EXPECT_NEAR(r.reward(s, 1.5), -0.8, 1e-12);
+}
+
 TEST(Reward, PowerExtremesAreTakenOverTheWholeSpeedSet) {
   // With the paper's power curve, P has its minimum inside [1, 30] m/s (Zeng et al. 2019,
   // Fig. 2): P_min is neither P(v_min) nor P(v_max).
