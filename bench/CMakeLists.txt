@@ -1,5 +1,5 @@
 # Google Benchmark programs; figures go into docs/performance.md. Not run by the tests.
-foreach(name link_bench mission_bench radio_map_error)
+foreach(name link_bench mission_bench radio_map_error a3_statistics)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE skylink_core skylink_warnings benchmark::benchmark)
 endforeach()

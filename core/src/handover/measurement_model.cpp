@@ -19,8 +19,13 @@ MeasurementModel::Link* MeasurementModel::find_link(std::int32_t cell) {
 
 void MeasurementModel::evaluate_candidates(const Position3& p, const LinkState& strongest,
                                            std::int32_t serving) {
-  const auto tile = context_->neighbours->cells_at(p.x_m, p.y_m);
-  candidates_.assign(tile.begin(), tile.end());
+  if (context_->neighbours) {
+    const auto tile = context_->neighbours->cells_at(p.x_m, p.y_m);
+    candidates_.assign(tile.begin(), tile.end());
+  } else {
+    candidates_.resize(context_->link->cell_count());
+    std::iota(candidates_.begin(), candidates_.end(), 0);
+  }
   for (const std::int32_t extra : {strongest.serving, serving}) {
     if (extra >= 0 &&
         std::find(candidates_.begin(), candidates_.end(), extra) == candidates_.end()) {

@@ -1,6 +1,9 @@
 #include "skylink/mission/mission_world.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
+#include <chrono>
 #include <thread>
 
 #include "skylink/mission/exact_sampler.hpp"
@@ -69,9 +72,18 @@ std::shared_ptr<const MeasurementContext> MissionWorld::measurement_context(
     const HandoverConfig& config = scenario_.link.handover;
     auto built = std::make_shared<MeasurementContext>();
     built->link = &link_;
-    built->neighbours = std::make_shared<const NeighbourTable>(
+    const auto t0 = std::chrono::steady_clock::now();
+    auto table = std::make_shared<const NeighbourTable>(
         build_neighbour_table(link_, spec, static_cast<std::size_t>(config.measured_cells) + 1,
                               std::max(1u, std::thread::hardware_concurrency())));
+    const double tiles = static_cast<double>(table->begin.size() - 1);
+    spdlog::info(
+        "a3: neighbour table h={} m: {:.0f} tiles of {} m, {:.1f} candidates each, "
+        "{:.1f} MB, built in {:.2f} s",
+        altitude_m, tiles, kNeighbourTile_m, static_cast<double>(table->cells.size()) / tiles,
+        static_cast<double>(table->memory_bytes()) / 1e6,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    built->neighbours = std::move(table);
     built->config = config;
     built->carrier_GHz = scenario_.network.carrier_GHz;
     built->nakagami_m_los = scenario_.channel.nakagami_m_los;

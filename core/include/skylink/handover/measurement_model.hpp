@@ -33,6 +33,8 @@ namespace skylink {
 // What every a3 mission of one scenario and altitude shares; read-only.
 struct MeasurementContext {
   const LinkModel* link = nullptr;
+  // Candidates per tile; null: every cell of the network is a candidate at every sample
+  // (bench/a3_statistics compares the two).
   std::shared_ptr<const NeighbourTable> neighbours;
   HandoverConfig config;
   double carrier_GHz = 2.0;
