@@ -31,6 +31,18 @@ def fail(message):
     sys.exit(2)
 
 
+def path_length_km(scenario_yaml):
+    """mission.path_length_m of an effective scenario.yaml, in km."""
+    section = None
+    with open(scenario_yaml) as f:
+        for line in f:
+            if line and not line[0].isspace() and ":" in line:
+                section = line.split(":")[0]
+            elif section == "mission" and line.strip().startswith("path_length_m:"):
+                return float(line.split(":")[1].split("#")[0]) / 1000.0
+    fail(f"{scenario_yaml}: no mission.path_length_m")
+
+
 def main():
     if len(sys.argv) != 3:
         fail("usage: handover_study_plot.py OUT_DIR PNG")
@@ -48,8 +60,8 @@ def main():
                 key = (setting, str(int(float(row["value"]))))
                 table.setdefault(key, []).append(
                     [speed] + [float(row[column]) for _, column in PANELS])
-    # The per-mission counts become per km: the default mission is 10 km.
-    path_km = 10.0
+    # The per-mission counts become per km, over the sweeps' own path length.
+    path_km = path_length_km(os.path.join(out_dir, "speed-default", "scenario.yaml"))
     dat = os.path.splitext(png)[0] + ".dat"
     blocks = []
     with open(dat, "w") as f:

@@ -12,6 +12,7 @@
 #include "skylink/client/progress_bar.hpp"
 #include "skylink/client/scenario_arg.hpp"
 #include "skylink/common/csv.hpp"
+#include "skylink/config/validate_scenario.hpp"
 #include "sweep_plot.hpp"
 
 namespace skylink::cli {
@@ -128,10 +129,22 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
       }
       try {
         spec.policies = parse_policy_list(o->policies);
-        // Build each learner once up front so that a bad fixed:V fails here, not mid-sweep.
-        const MissionPlan probe = make_mission_plan(scenario, spec.base_seed);
-        for (const auto& p : spec.policies) {
-          make_policy(p, probe.speeds_mps, scenario.learning, 1, "--policies");
+        // Build each learner once up front so that a bad fixed:V fails here, not mid-sweep:
+        // on every value's speed set when the parameter changes it.
+        std::vector<Scenario> probes{scenario};
+        if (spec.param == "uav.v_max_mps" || spec.param == "uav.v_step_mps") {
+          probes.clear();
+          for (const double v : spec.values) {
+            probes.push_back(scenario);
+            set_scenario_param(probes.back(), spec.param, v);
+          }
+        }
+        for (const Scenario& s : probes) {
+          if (!validate_scenario(s).empty()) continue;  // reported by validate_sweep below
+          const MissionPlan probe = make_mission_plan(s, spec.base_seed);
+          for (const auto& p : spec.policies) {
+            make_policy(p, probe.speeds_mps, s.learning, 1, "--policies");
+          }
         }
       } catch (const InputError& e) {
         errors.insert(errors.end(), e.errors().begin(), e.errors().end());

@@ -48,14 +48,8 @@ MissionRun fly_in_process(const std::string& policy, std::uint64_t seed, bool ex
 // The small scenario under the a3 handover model, tuned so that a 20-segment mission has
 // every kind of event: no A3 offset and a long T_pp (handovers and ping-pongs), and a radio
 // link monitor that declares failure early (radio link failures, failed handovers).
-constexpr const char* kA3ScenarioYaml = R"(network:
-  area_m: [2000, 2000]
-  isd_m: 1000
-mission:
-  path_length_m: 1000
-  segments: 20
-  leg_length_m: 300
-radio_map:
+// The small scenario's text with the a3 lines after it.
+const std::string kA3ScenarioYaml = std::string(kSmallScenarioYaml) + R"(radio_map:
   enabled: false
 link:
   handover:

@@ -18,25 +18,4 @@ std::size_t BanditRng::uniform_index(std::size_t n) {
   }
 }
 
-double BanditRng::standard_normal() {
-  if (has_spare_normal_) {
-    has_spare_normal_ = false;
-    return spare_normal_;
-  }
-  // Marsaglia polar: (u, v) uniform in the unit disc minus the origin; then u*f and v*f with
-  // f = sqrt(-2 ln s / s) are independent standard normals.
-  double u = 0.0;
-  double v = 0.0;
-  double s = 0.0;
-  do {
-    u = 2.0 * uniform01() - 1.0;
-    v = 2.0 * uniform01() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double f = std::sqrt(-2.0 * std::log(s) / s);
-  spare_normal_ = v * f;
-  has_spare_normal_ = true;
-  return u * f;
-}
-
 }  // namespace skylink::bandit_detail

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <random>
 
+#include "skylink/mobility/random.hpp"
+
 namespace skylink::bandit_detail {
 
 class BanditRng {
@@ -20,14 +22,14 @@ class BanditRng {
   // rejected, the rest are reduced mod n.
   std::size_t uniform_index(std::size_t n);
 
-  // Standard normal by the Marsaglia polar method (Marsaglia & Bray 1964); the second variate of
-  // each accepted pair is kept for the next call.
-  double standard_normal();
+  // Standard normal by the Marsaglia polar method (PolarNormal).
+  double standard_normal() {
+    return normal_([this] { return uniform01(); });
+  }
 
  private:
   std::mt19937_64 engine_;
-  double spare_normal_ = 0.0;
-  bool has_spare_normal_ = false;
+  PolarNormal normal_;
 };
 
 }  // namespace skylink::bandit_detail

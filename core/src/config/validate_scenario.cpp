@@ -10,6 +10,7 @@
 
 #include "number_text.hpp"
 #include "range_check.hpp"
+#include "skylink/handover/neighbour_table.hpp"
 
 namespace skylink {
 
@@ -30,6 +31,7 @@ constexpr double kMaxSpeeds = 1e4;
 constexpr double kMaxMissionSamples = 1e8;
 constexpr double kMaxRadioMapPoints = 1e8;
 constexpr double kMaxL1Steps = 1e8;
+constexpr double kMaxNeighbourCorners = 1e7;
 constexpr double kMinL1Period_s = 0.001;
 constexpr double kMaxL1Period_s = 1.0;
 constexpr int kMaxMeasuredCells = 32;
@@ -157,6 +159,20 @@ void check_handover(const HandoverConfig& h, const Scenario& s, RangeCheck& chec
         !(std::abs(2.0 * m - std::round(2.0 * m)) < 1e-9 && m <= 10.0)) {
       check.fail(field, format_double(m),
                  "a multiple of 0.5 up to 10 with link.handover.model a3 and fading on");
+    }
+  }
+  // Resource guard: the neighbour table evaluates the network at every corner of its 25 m
+  // tiles (mission_world.cpp).
+  const auto& area = s.network.area_m;
+  if (std::isfinite(area[0]) && std::isfinite(area[1]) && area[0] > 0.0 && area[1] > 0.0) {
+    const double corners = (std::ceil(area[0] / kNeighbourTile_m) + 1.0) *
+                           (std::ceil(area[1] / kNeighbourTile_m) + 1.0);
+    if (corners > kMaxNeighbourCorners) {
+      std::string value = "[";
+      value.append(format_double(area[0])).append(", ").append(format_double(area[1])).append("]");
+      check.fail("network.area_m", std::move(value),
+                 "at most " + format_double(kMaxNeighbourCorners) +
+                     " corners of 25 m tiles with link.handover.model a3 (about 79 km square)");
     }
   }
   // Resource guard: the slowest mission takes path / v_min seconds, one step per L1 period.

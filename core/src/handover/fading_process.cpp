@@ -3,11 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace skylink {
+#include "skylink/common/units.hpp"
 
-namespace {
-constexpr double kSpeedOfLight_mps = 299'792'458.0;
-}
+namespace skylink {
 
 double clarke_correlation(double speed_mps, double carrier_GHz, double dt_s) {
   const double doppler_Hz = speed_mps * carrier_GHz * 1e9 / kSpeedOfLight_mps;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "skylink/common/units.hpp"
+
 namespace skylink {
 
 namespace {
@@ -12,8 +14,11 @@ namespace {
 constexpr double kInstantSlack_s = 1e-9;
 constexpr double kForever_s = std::numeric_limits<double>::infinity();
 
-double to_dBm(double mW) {
-  return 10.0 * std::log10(mW);
+// The strongest cell of one instant's measurements (non-empty).
+std::int32_t strongest_cell(std::span<const CellMeasurement> cells) {
+  return std::max_element(cells.begin(), cells.end(),
+                          [](const auto& a, const auto& b) { return a.rsrp_mW < b.rsrp_mW; })
+      ->cell;
 }
 
 }  // namespace
@@ -45,9 +50,7 @@ void HandoverProcedure::step(double t_s, std::span<const CellMeasurement> cells)
   if (cells.empty()) return;
   if (phase_ == Phase::kIdle) {
     // Initial access: the strongest cell of the first measurement.
-    serving_ = std::max_element(cells.begin(), cells.end(), [](const auto& a, const auto& b) {
-                 return a.rsrp_mW < b.rsrp_mW;
-               })->cell;
+    serving_ = strongest_cell(cells);
     phase_ = Phase::kConnected;
   }
   for (const CellMeasurement& m : cells) {
@@ -64,21 +67,26 @@ void HandoverProcedure::step(double t_s, std::span<const CellMeasurement> cells)
   if (phase_ == Phase::kReestablishing && t_s >= reestablish_at_s_ - kInstantSlack_s) {
     reestablish(t_s, cells);
   }
-  // T310 is a timer: it expires at the first instant after it, not at an L3 instant.
-  if (t310_started_s_ >= 0.0 && t_s - t310_started_s_ >= config_.rlf.t310_s - kInstantSlack_s) {
-    fail(t_s);
-  }
+  // T310 and TTT are timers: they expire at the first instant after them, not at an L3
+  // instant; the conditions they time are evaluated at L3 instants.
+  if (t310_expired(t_s)) fail(t_s);
   if (++l1_count_ >= l1_per_l3_) {
     l1_count_ = 0;
     l3_instant(t_s);
+  } else if (phase_ == Phase::kConnected) {
+    trigger_held(t_s);
   }
+}
+
+bool HandoverProcedure::t310_expired(double t_s) const {
+  return t310_started_s_ >= 0.0 && t_s - t310_started_s_ >= config_.rlf.t310_s - kInstantSlack_s;
 }
 
 void HandoverProcedure::l3_instant(double t_s) {
   // Cells not measured during the period drop out of the measurement (and out of A3).
   std::erase_if(tracks_, [](const Track& t) { return t.samples == 0; });
   for (Track& t : tracks_) {
-    t.filter.update(to_dBm(t.rsrp_sum_mW / t.samples));
+    t.filter.update(mW_to_dBm(t.rsrp_sum_mW / t.samples));
     t.rsrp_sum_mW = 0.0;
     t.samples = 0;
   }
@@ -91,7 +99,7 @@ void HandoverProcedure::l3_instant(double t_s) {
 }
 
 void HandoverProcedure::monitor_radio_link(double t_s) {
-  const double sinr_dB = to_dBm(serving_sinr_sum_ / serving_sinr_samples_);
+  const double sinr_dB = linear_to_db(serving_sinr_sum_ / serving_sinr_samples_);
   if (sinr_dB < config_.rlf.q_out_dB) {
     ++out_of_sync_;
     in_sync_ = 0;
@@ -104,27 +112,33 @@ void HandoverProcedure::monitor_radio_link(double t_s) {
   } else if (in_sync_ >= config_.rlf.n311) {
     t310_started_s_ = -1.0;
   }
-  // A T310 of 0 expires the instant it starts.
-  if (t310_started_s_ >= 0.0 && t_s - t310_started_s_ >= config_.rlf.t310_s - kInstantSlack_s) {
-    fail(t_s);
-  }
+  if (t310_expired(t_s)) fail(t_s);  // a T310 of 0 expires the instant it starts
 }
 
 void HandoverProcedure::evaluate_a3(double t_s) {
   const Track* serving = find(serving_);
   if (serving == nullptr) return;
   const double threshold_dBm = serving->filter.value() + config_.a3_offset_dB;
-  const Track* target = nullptr;
   for (Track& t : tracks_) {
     if (t.cell == serving_) continue;
     if (t.filter.value() - config_.hysteresis_dB > threshold_dBm) {
       if (t.entered_s < 0.0) t.entered_s = t_s;
-      const bool triggered = t_s - t.entered_s >= config_.time_to_trigger_s - kInstantSlack_s;
-      if (triggered && (target == nullptr || t.filter.value() > target->filter.value())) {
-        target = &t;
-      }
     } else {
       t.entered_s = -1.0;
+    }
+  }
+  trigger_held(t_s);
+}
+
+void HandoverProcedure::trigger_held(double t_s) {
+  // The best neighbour whose entering condition (as of the last L3 instant) has held for
+  // TTT.
+  const Track* target = nullptr;
+  for (const Track& t : tracks_) {
+    const bool triggered =
+        t.entered_s >= 0.0 && t_s - t.entered_s >= config_.time_to_trigger_s - kInstantSlack_s;
+    if (triggered && (target == nullptr || t.filter.value() > target->filter.value())) {
+      target = &t;
     }
   }
   if (target == nullptr) return;
@@ -143,8 +157,9 @@ void HandoverProcedure::execute(double t_s) {
     clear_a3();
     return;
   }
-  const bool target_fails = target == nullptr || (config_.rlf.enabled &&
-                                                  to_dBm(target->last_sinr) < config_.rlf.q_out_dB);
+  const bool target_fails =
+      target == nullptr ||
+      (config_.rlf.enabled && linear_to_db(target->last_sinr) < config_.rlf.q_out_dB);
   if (target_fails) {
     fail(t_s);
     return;
@@ -191,9 +206,7 @@ void HandoverProcedure::fail(double t_s) {
 }
 
 void HandoverProcedure::reestablish(double t_s, std::span<const CellMeasurement> cells) {
-  serving_ = std::max_element(cells.begin(), cells.end(), [](const auto& a, const auto& b) {
-               return a.rsrp_mW < b.rsrp_mW;
-             })->cell;
+  serving_ = strongest_cell(cells);
   phase_ = Phase::kConnected;
   serving_sinr_sum_ = 0.0;
   serving_sinr_samples_ = 0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "skylink/common/units.hpp"
+
 namespace skylink {
 
 MeasurementModel::MeasurementModel(std::shared_ptr<const MeasurementContext> context,
@@ -40,9 +42,8 @@ void MeasurementModel::evaluate_candidates(const Position3& p, const LinkState& 
   context_->link->state_powers_mW(p, candidates_.data(), n, los_mW_.data(), nlos_mW_.data(),
                                   los_probability_.data());
   for (std::size_t k = 0; k < n; ++k) {
-    const double q = los_probability_[k];
-    // The paper's mean over the LoS state (link_model.hpp), as mean_powers_mW().
-    mean_mW_[k] = q == 1.0 ? los_mW_[k] : q * los_mW_[k] + (1.0 - q) * nlos_mW_[k];
+    // As mean_powers_mW(): the ideal model's association quantity.
+    mean_mW_[k] = mean_over_los_state(los_probability_[k], los_mW_[k], nlos_mW_[k]);
   }
 }
 
@@ -86,7 +87,7 @@ void MeasurementModel::measure(std::size_t sample, const Position3& sample_p, do
   double residual_mW = ctx.link->noise_mW();
   if (strongest_k < n) {
     const double mu_b = mean_mW_[strongest_k];
-    const double others_and_noise_mW = mu_b / std::pow(10.0, strongest.sinr_dB / 10.0);
+    const double others_and_noise_mW = mu_b / db_to_linear(strongest.sinr_dB);
     residual_mW = std::max(residual_mW, mu_b + others_and_noise_mW - measured_mean_mW);
   }
 

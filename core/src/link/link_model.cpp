@@ -226,7 +226,7 @@ void LinkModel::mean_powers_mW(const Position3& p, const std::int32_t* cells, st
                                double* out) const {
   for_each_cell_power(p, cells, n,
                       [out](std::size_t k, double los_mW, double nlos_mW, double p_los) {
-                        out[k] = p_los == 1.0 ? los_mW : p_los * los_mW + (1.0 - p_los) * nlos_mW;
+                        out[k] = mean_over_los_state(p_los, los_mW, nlos_mW);
                       });
 }
 

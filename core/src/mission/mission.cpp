@@ -7,12 +7,6 @@
 #include "skylink/mobility/speed_profile.hpp"
 
 namespace skylink {
-namespace {
-
-// Sample positions k * spacing that fall within this distance of a segment end belong to it.
-constexpr double kPositionSlack_m = 1e-9;
-
-}  // namespace
 
 Mission::Mission(MissionPlan plan, RotaryWingPower power,
                  std::shared_ptr<const std::vector<std::int32_t>> cell_ids,

@@ -2,6 +2,7 @@
 // time, at the measurement instants t_k = k T_L1 of the mission clock, and each instant's
 // data link holds until the next one (or the segment's end).
 #include <algorithm>
+#include <cmath>
 
 #include "skylink/mission/mission.hpp"
 
@@ -11,8 +12,6 @@ namespace {
 
 // An instant within this much of the segment's end belongs to the next segment.
 constexpr double kTimeSlack_s = 1e-9;
-// A position within this distance below a path sample belongs to it (as in mission.cpp).
-constexpr double kPositionSlack_m = 1e-9;
 
 }  // namespace
 
@@ -24,6 +23,9 @@ void Mission::walk_instants(const SpeedProfile& profile, double start_m, double 
   const HandoverCounters before = link.procedure().counters();
   const double segment_end_s = time_s_ + r.duration_s;
   const double spacing_m = plan_.sample_spacing_m;
+  // The path's last sample: the last k with k spacing below its length (as walk_samples()).
+  const auto last_sample = static_cast<std::size_t>(std::max(
+      0.0, std::ceil((plan_.trajectory->length_m() - kPositionSlack_m) / spacing_m) - 1.0));
   Point2 sample_xy;
   bool have_sample_xy = false;
   double sinr_time = 0.0, rate_time = 0.0;
@@ -36,10 +38,11 @@ void Mission::walk_instants(const SpeedProfile& profile, double start_m, double 
       const Point2 xy = plan_.trajectory->position_at(s_m);
       const double speed_mps = profile.speed_at_time_mps(into_s);
       // The path sample the UAV is in: sample k holds from k spacing to (k + 1) spacing.
-      const auto sample = static_cast<std::size_t>((s_m + kPositionSlack_m) / spacing_m);
-      if (sample != next_sample_ || !have_sample_xy) {
+      const auto sample =
+          std::min(static_cast<std::size_t>((s_m + kPositionSlack_m) / spacing_m), last_sample);
+      if (sample != instant_sample_ || !have_sample_xy) {
         sample_xy = plan_.trajectory->position_at(static_cast<double>(sample) * spacing_m);
-        next_sample_ = sample;
+        instant_sample_ = sample;
         have_sample_xy = true;
       }
       state_ = link.step(instant_s, s_m, speed_mps, sample,
@@ -59,7 +62,7 @@ void Mission::walk_instants(const SpeedProfile& profile, double start_m, double 
     const double dt_s = until_s - t;
     // No data flows while the procedure interrupts it (execution, re-establishment).
     const HandoverProcedure& procedure = link.procedure();
-    const double cut_s = procedure.interruption_start_s() <= t
+    const double cut_s = procedure.interruption_start_s() <= t + kTimeSlack_s
                              ? std::clamp(procedure.interruption_end_s() - t, 0.0, dt_s)
                              : 0.0;
     r.interruption_s += cut_s;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "skylink/mission/exact_sampler.hpp"
@@ -21,9 +22,6 @@ std::shared_ptr<const std::vector<std::int32_t>> ids_of(const Cells& cells) {
   return ids;
 }
 
-// Tiles of the a3 model's neighbour table (neighbour_table.hpp): five radio-map squares of
-// the default 5 m, small against the distance over which cell ranks change.
-constexpr double kNeighbourTile_m = 25.0;
 // Rng::derive_seed stream of the a3 model's measurements ("meas").
 constexpr std::uint64_t kMeasurementStream = 0x6d656173;
 
@@ -67,8 +65,15 @@ std::shared_ptr<const MeasurementContext> MissionWorld::measurement_context(
   std::lock_guard lock(maps_mutex_);
   auto& context = contexts_[altitude_m];
   if (!context) {
+    // Whole tiles covering the area: the last row and column may reach past its edge.
     GridSpec spec = radio_map_spec(scenario_, altitude_m);
     spec.step_m = kNeighbourTile_m;
+    spec.x_max_m =
+        spec.x_min_m + std::max(1.0, std::ceil((spec.x_max_m - spec.x_min_m) / kNeighbourTile_m)) *
+                           kNeighbourTile_m;
+    spec.y_max_m =
+        spec.y_min_m + std::max(1.0, std::ceil((spec.y_max_m - spec.y_min_m) / kNeighbourTile_m)) *
+                           kNeighbourTile_m;
     const HandoverConfig& config = scenario_.link.handover;
     auto built = std::make_shared<MeasurementContext>();
     built->link = &link_;

@@ -145,6 +145,20 @@ FieldErrors validate_sweep(const SweepSpec& spec, const Scenario& scenario) {
     errors.push_back({"--param", spec.param, allowed});
   }
   if (spec.values.empty()) errors.push_back({"--values", "", "a comma-separated list of numbers"});
+  // A parameter the scenario's handover model does not read would give identical rows.
+  const bool a3 = scenario.link.handover.model == "a3";
+  const bool a3_only = spec.param.rfind("link.handover.", 0) == 0 || spec.param == "beta_hof" ||
+                       spec.param == "beta_pp";
+  if (a3_only && !a3) {
+    errors.push_back({"--param", spec.param,
+                      "a parameter the scenario's model reads: " + spec.param +
+                          " needs link.handover.model a3"});
+  }
+  if (spec.param == "link.handover_hysteresis_dB" && a3) {
+    errors.push_back({"--param", spec.param,
+                      "a parameter the scenario's model reads: with link.handover.model a3 "
+                      "the hysteresis is link.handover.hysteresis_dB"});
+  }
   if (scenario_param) {
     // Each value must make a valid scenario; the error names the key and its range.
     for (double v : spec.values) {

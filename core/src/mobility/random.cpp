@@ -1,7 +1,6 @@
 // Reproducible random numbers: std::mt19937_64 bits, own conversions, splitmix64 seeding.
 #include "skylink/mobility/random.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace skylink {
@@ -14,25 +13,6 @@ std::size_t Rng::uniform_index(std::size_t n) {
   std::uint64_t bits = next_u64();
   while (bits > limit) bits = next_u64();
   return static_cast<std::size_t>(bits % range);
-}
-
-double Rng::standard_normal() {
-  if (has_spare_normal_) {
-    has_spare_normal_ = false;
-    return spare_normal_;
-  }
-  // (u, v) uniform in the unit disc without its centre; u f and v f, f = sqrt(-2 ln s / s),
-  // are then independent standard normals.
-  double u = 0.0, v = 0.0, s = 0.0;
-  do {
-    u = 2.0 * uniform01() - 1.0;
-    v = 2.0 * uniform01() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double f = std::sqrt(-2.0 * std::log(s) / s);
-  spare_normal_ = v * f;
-  has_spare_normal_ = true;
-  return u * f;
 }
 
 // Steele, Lea, Flood, OOPSLA 2014: state += golden gamma, then the variant-13 mix.

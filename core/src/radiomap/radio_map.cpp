@@ -425,6 +425,9 @@ LinkState RadioMapSampler::sample(std::size_t index, const Position3& p,
 }
 
 LinkState RadioMapSampler::sample_cell(const Position3& p, std::int32_t cell) {
+  // The square is found as in sample(), written out again on purpose: moving sample()'s
+  // lines into a shared function changed the compiler's fused multiply-adds in the
+  // interpolations that follow, and with them the last bits of the ideal model's output.
   const GridSpec& spec = map_->grid().spec;
   const double gx = (p.x_m - spec.x_min_m) / spec.step_m;
   const double gy = (p.y_m - spec.y_min_m) / spec.step_m;
@@ -477,7 +480,7 @@ bool RadioMapSampler::corner_interpolation(std::size_t i, std::size_t j, double 
                                  (j + 1) * spec.nx() + i + 1};
   for (int k = 0; k < 4; ++k) {
     const auto key =
-        (static_cast<std::uint64_t>(points[k]) << 16) | static_cast<std::uint32_t>(cell);
+        (static_cast<std::uint64_t>(points[k]) << 32) | static_cast<std::uint32_t>(cell);
     auto [it, inserted] = corner_states_.try_emplace(key);
     if (inserted) {
       const std::size_t pi = points[k] % spec.nx(), pj = points[k] / spec.nx();

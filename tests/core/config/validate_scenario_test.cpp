@@ -543,5 +543,28 @@ TEST(ValidateScenario, NonFiniteValuesAreRefusedInEveryNumericField) {
   EXPECT_EQ(numeric_keys, 59);
 }
 
+TEST(ValidateScenario, A3GuardsNameTheFieldToChange) {
+  Scenario s;
+  s.link.handover.model = "a3";
+  // No L1 period up to 1 s makes a 10 km mission at 1e-6 m/s short enough: the speed is named.
+  s.uav.v_min_mps = 1e-6;
+  s.uav.v_max_mps = 30.0;
+  FieldErrors errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 1u) << errors[0].field;
+  EXPECT_EQ(errors[0].field, "uav.v_min_mps");
+  // The neighbour table: at most 1e7 tile corners (a 100 km square has 1.6e7).
+  s = Scenario{};
+  s.link.handover.model = "a3";
+  s.radio_map.enabled = false;
+  s.network.isd_m = 5000.0;
+  s.network.area_m = {100'000.0, 100'000.0};
+  errors = validate_scenario(s);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].field, "network.area_m");
+  EXPECT_EQ(errors[0].value, "[1e+05, 1e+05]");
+  s.link.handover.model = "ideal";
+  EXPECT_TRUE(validate_scenario(s).empty());
+}
+
 }  // namespace
 }  // namespace skylink

@@ -160,15 +160,16 @@ Scene neighbour_better_in(std::vector<int> better, double b_dBm = -70.0) {
   };
 }
 
-TEST(HandoverProcedure, TimeToTriggerFiresAtTheFirstL3InstantItHasElapsed) {
-  // B better from period 1: the entering condition holds from the L3 instant t = 0.36.
+TEST(HandoverProcedure, TimeToTriggerFiresAtTheFirstL1InstantItHasElapsed) {
+  // B better from period 1: the entering condition holds from the L3 instant t = 0.36; TTT
+  // is a timer, so it fires at the first L1 instant (every 0.04 s) at or after 0.36 + TTT.
   const std::vector<int> from_period_1{1, 2, 3, 4, 5, 6, 7, 8, 9};
   struct Case {
     double ttt_s;
     double fires_s;
   };
-  for (const Case& c : {Case{0.0, 0.36}, Case{0.16, 0.56}, Case{0.2, 0.56}, Case{0.4, 0.76},
-                        Case{0.41, 0.96}, Case{1.024, 1.56}}) {
+  for (const Case& c : {Case{0.0, 0.36}, Case{0.04, 0.40}, Case{0.16, 0.52}, Case{0.2, 0.56},
+                        Case{0.4, 0.76}, Case{0.41, 0.80}, Case{1.024, 1.40}}) {
     SCOPED_TRACE("TTT " + std::to_string(c.ttt_s));
     HandoverConfig config = plain_config();
     config.time_to_trigger_s = c.ttt_s;
@@ -183,9 +184,13 @@ TEST(HandoverProcedure, TimeToTriggerFiresAtTheFirstL3InstantItHasElapsed) {
 
 TEST(HandoverProcedure, NeighbourBetterForLessThanTimeToTriggerDoesNotTrigger) {
   HandoverConfig config = plain_config();
-  config.time_to_trigger_s = 0.16;
-  // Held at one L3 instant only (0.36): 0 s elapsed.
+  config.time_to_trigger_s = 0.2;
+  // Held at the L3 instant 0.36 only: TTT would expire at 0.56, the next L3 instant, whose
+  // verdict (not better) comes first.
   EXPECT_EQ(first_change(fly(config, 50, neighbour_better_in({1}))), -1);
+  // A shorter TTT expires on an L1 instant between the two, while the verdict still holds.
+  config.time_to_trigger_s = 0.16;
+  EXPECT_EQ(first_change(fly(config, 50, neighbour_better_in({1}))), 13);  // t = 0.52
   config.time_to_trigger_s = 0.4;
   // Held at 0.36 and 0.56: 0.2 s elapsed.
   EXPECT_EQ(first_change(fly(config, 50, neighbour_better_in({1, 2}))), -1);

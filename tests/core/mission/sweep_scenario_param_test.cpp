@@ -86,3 +86,22 @@ TEST(SweepScenarioParam, ValuesAreCheckedAsTheirKey) {
 
 }  // namespace
 }  // namespace skylink
+
+namespace skylink {
+namespace {
+
+TEST(SweepScenarioParam, ParametersTheModelDoesNotReadAreRefused) {
+  for (const char* param : {"link.handover.time_to_trigger_s", "beta_hof"}) {
+    const FieldErrors errors = validate_sweep(spec_of(param, {0.16}), small_scenario("ideal"));
+    ASSERT_EQ(errors.size(), 1u) << param;
+    EXPECT_EQ(errors[0].field, "--param");
+    EXPECT_NE(errors[0].allowed.find("needs link.handover.model a3"), std::string::npos);
+  }
+  const FieldErrors errors =
+      validate_sweep(spec_of("link.handover_hysteresis_dB", {3.0}), small_scenario("a3"));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].allowed.find("link.handover.hysteresis_dB"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace skylink

@@ -5,16 +5,17 @@
 // - Every L3 period (a whole number of L1 periods) each cell's L1 samples are averaged
 //   (linear, TR 36.839) into M_n in dBm and filtered (TS 36.331 5.5.3.2, l3_filter.hpp).
 // - Event A3 (TS 36.331 5.5.4.4), with Ofn = Ocn = Ofp = Ocp = 0:
-//     entering condition  Mn - Hys > Mp + Off   (filtered values),
-//   held for timeToTrigger, then the handover to the best triggered cell after the
-//   preparation delay; execution interrupts data for the execution time.
+//     entering condition  Mn - Hys > Mp + Off   (filtered values, at L3 instants),
+//   held for timeToTrigger (timed at every L1 instant), then the handover to the best
+//   triggered cell after the preparation delay; execution interrupts data for the
+//   execution time.
 // - Radio link monitoring (TS 36.133 7.6, TS 36.331 5.3.11): the serving cell's SINR averaged
 //   over the L3 period gives one indication: out-of-sync below Qout, in-sync above Qin.
 //   N310 consecutive out-of-sync start T310, N311 consecutive in-sync stop it, its expiry is
 //   a radio link failure; data stops until re-establishment on the strongest cell after the
 //   re-establishment delay.
 // - Handover failure (TR 36.839 5.2): a radio link failure while A3 is held (TTT running)
-//   or during preparation, or a target below Qout at execution.
+//   or during preparation, or a target below Qout (or no longer measured) at execution.
 // - Ping-pong (TR 36.839): a handover back to the previous cell within T_pp of the last one.
 // Events fall on measurement instants: a delay ends at the first instant at or after it.
 #pragma once
@@ -72,6 +73,8 @@ class HandoverProcedure {
   void l3_instant(double t_s);
   void monitor_radio_link(double t_s);
   void evaluate_a3(double t_s);
+  void trigger_held(double t_s);
+  bool t310_expired(double t_s) const;
   void execute(double t_s);
   void fail(double t_s);
   void reestablish(double t_s, std::span<const CellMeasurement> cells);

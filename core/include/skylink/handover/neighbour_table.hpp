@@ -15,6 +15,10 @@
 
 namespace skylink {
 
+// The tiles' side: five radio-map squares of the default 5 m, small against the distance
+// over which cells' ranks change.
+inline constexpr double kNeighbourTile_m = 25.0;
+
 struct NeighbourTable {
   GridSpec spec;                     // tile corners: the grid's points
   std::vector<std::uint32_t> begin;  // per tile (j * (nx - 1) + i), CSR into cells

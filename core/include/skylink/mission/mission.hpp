@@ -65,7 +65,10 @@ class Mission {
   std::uint32_t handovers_ = 0;
   HandoverEventTotals events_;
   std::optional<A3Link> a3_;
-  std::size_t next_instant_ = 0;  // a3: index of the next measurement instant, t = k T_L1
+  std::size_t next_instant_ = 0;    // a3: index of the next measurement instant, t = k T_L1
+  std::size_t instant_sample_ = 0;  // a3: the path sample of the last instant
+  // Sample positions k * spacing within this distance of a segment end belong to it.
+  static constexpr double kPositionSlack_m = 1e-9;
 };
 
 }  // namespace skylink

@@ -3,11 +3,40 @@
 // conversion to doubles and indices is done here, identically on every compiler and library.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <random>
 
 namespace skylink {
+
+// Standard normals by the Marsaglia polar method (Marsaglia & Bray 1964) from uniforms on
+// [0, 1): (u, v) uniform in the unit disc without its centre, then u f and v f with
+// f = sqrt(-2 ln s / s) are independent standard normals; the second waits for the next call.
+class PolarNormal {
+ public:
+  template <class Uniform01>
+  double operator()(Uniform01&& uniform01) {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u = 0.0, v = 0.0, s = 0.0;
+    do {
+      u = 2.0 * uniform01() - 1.0;
+      v = 2.0 * uniform01() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * f;
+    has_spare_ = true;
+    return u * f;
+  }
+
+ private:
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
 
 class Rng {
  public:
@@ -20,9 +49,10 @@ class Rng {
   double uniform(double a, double b) { return a + (b - a) * uniform01(); }
   // Uniform on {0, ..., n - 1}, unbiased (rejection of the top partial block); n must be > 0.
   std::size_t uniform_index(std::size_t n);
-  // Standard normal by the Marsaglia polar method (Marsaglia & Bray 1964); the second variate
-  // of each accepted pair is kept for the next call.
-  double standard_normal();
+  // Standard normal (PolarNormal).
+  double standard_normal() {
+    return normal_([this] { return uniform01(); });
+  }
 
   // An independent seed for stream `stream` of a run seeded with `seed`: splitmix64
   // (Steele, Lea, Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014)
@@ -31,8 +61,7 @@ class Rng {
 
  private:
   std::mt19937_64 engine_;
-  double spare_normal_ = 0.0;
-  bool has_spare_normal_ = false;
+  PolarNormal normal_;
 };
 
 // The splitmix64 finaliser: a bijection of 64-bit words with good avalanche.

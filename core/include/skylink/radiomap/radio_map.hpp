@@ -91,7 +91,7 @@ class RadioMapSampler final : public LinkSampler {
   double hysteresis_linear_;
   const LinkModel& model_;
   double target_rate_bps_;
-  // Exact SINR (dB) and rate of a cell at a grid point, by (point << 16 | cell).
+  // Exact SINR (dB) and rate of a cell at a grid point, by (point << 32 | cell).
   std::unordered_map<std::uint64_t, std::pair<double, double>> corner_states_;
   std::size_t exact_samples_ = 0;
   std::size_t map_samples_ = 0;
