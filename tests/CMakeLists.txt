@@ -7,6 +7,8 @@ function(skylink_add_test name)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE skylink_core skylink_warnings GTest::gtest_main GTest::gmock
                                         ${ARG_LIBS})
+  # Headers every test may share (tests/lib).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lib)
   target_compile_definitions(${name} PRIVATE
     SKYLINK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKYLINK_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

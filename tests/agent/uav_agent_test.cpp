@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "agent_test_support.hpp"
+#include "eventful_a3.hpp"
 #include "fake_service.hpp"
 #include "skylink/agent/dds_translation.hpp"
 #include "skylink/mission/mission_world.hpp"
@@ -42,8 +43,7 @@ void fly(UavAgent& agent, Mission& mission, LinkSampler& sampler, const Scenario
   while (true) {
     ASSERT_EQ(command->segment_index, mission.next_segment());
     const SegmentResult r = mission.fly_segment(command->arm, sampler);
-    const KpiOutcome outcome =
-        agent.on_kpi(make_link_kpi(agent.uav_id(), r, mission));
+    const KpiOutcome outcome = agent.on_kpi(make_link_kpi(agent.uav_id(), r, mission));
     if (outcome == KpiOutcome::done) return;
     ASSERT_EQ(outcome, KpiOutcome::command) << agent.failure().reason;
     command = agent.next_command();
@@ -94,14 +94,7 @@ TEST_P(LearnerEquivalence, ArmsRewardsAndSummaryEqualRunMission) {
 // failures, ping-pongs and interruption time; the agent's run and summary hold them as core's
 // run_mission does. The model is tuned to have every kind of event on this short mission.
 TEST(LearnerA3, HandoverEventsReachTheAgentsRunAndSummary) {
-  Scenario scenario = small_scenario();
-  HandoverConfig& ho = scenario.link.handover;
-  ho.model = "a3";
-  ho.a3_offset_dB = 0.0;
-  ho.ping_pong_s = 10.0;
-  ho.rlf.q_out_dB = -3.0;
-  ho.rlf.q_in_dB = -1.0;
-  ho.rlf.t310_s = 0.2;
+  const Scenario scenario = test::with_eventful_a3(small_scenario());
   const AgentProfile profile = make_agent_profile(scenario, parse_policy_spec("ucb"));
   const MissionWorld world(scenario);
   const std::uint64_t seed = 4;

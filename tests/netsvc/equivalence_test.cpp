@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "eventful_a3.hpp"
 #include "mission_reference.hpp"
 #include "service_fixture.hpp"
 #include "test_agent.hpp"
@@ -89,14 +90,7 @@ TEST(NetsvcEquivalence, A3HandoverModelKpisEqualTheOfflineRun) {
   // The a3 model's events travel in the KPI: tuned (no A3 offset, a long T_pp, an early radio
   // link failure) so that these short missions have handover failures, radio link failures,
   // ping-pongs and interruptions.
-  Scenario scenario = small_scenario();
-  HandoverConfig& ho = scenario.link.handover;
-  ho.model = "a3";
-  ho.a3_offset_dB = 0.0;
-  ho.ping_pong_s = 10.0;
-  ho.rlf.q_out_dB = -3.0;
-  ho.rlf.q_in_dB = -1.0;
-  ho.rlf.t310_s = 0.2;
+  const Scenario scenario = test::with_eventful_a3(small_scenario());
   auto service = start_service(test_config(scenario));
   TestAgent agent("agent");
   ASSERT_TRUE(agent.wait_matched());
