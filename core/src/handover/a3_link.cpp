@@ -4,6 +4,7 @@ namespace skylink {
 
 A3Link::A3Link(std::shared_ptr<const MeasurementContext> context, std::uint64_t seed)
     : l1_period_s_(context->config.l1_period_s),
+      corner_states_(context->corner_states),
       measurement_(context, seed),
       procedure_(context->config) {}
 
@@ -22,7 +23,11 @@ LinkState A3Link::step(double t_s, double path_m, double speed_mps, std::size_t 
   const std::int32_t serving = procedure_.serving();
   if (serving < 0) return {-1, strongest_.sinr_dB, 0.0, true};
   if (data_.serving != serving) {
-    data_ = serving == strongest_.serving ? strongest_ : sampler.sample_cell(sample_p, serving);
+    if (serving == strongest_.serving) {
+      data_ = strongest_;
+    } else if (!corner_states_ || !corner_states_->state(sample_p, serving, data_)) {
+      data_ = sampler.sample_cell(sample_p, serving);
+    }
   }
   return data_;
 }

@@ -29,14 +29,22 @@ HandoverProcedure::HandoverProcedure(const HandoverConfig& config)
       l1_per_l3_(
           std::max(1, static_cast<int>(std::lround(config.l3_period_s / config.l1_period_s)))) {}
 
-HandoverProcedure::Track& HandoverProcedure::track(std::int32_t cell) {
-  for (Track& t : tracks_) {
-    if (t.cell == cell) return t;
+inline HandoverProcedure::Track& HandoverProcedure::track(std::size_t& from, std::int32_t cell) {
+  // tracks_ is sorted by cell, and so are an instant's measurements (MeasurementModel): the
+  // search goes on from the last one found, or starts again for a cell out of order.
+  if (from < tracks_.size() && tracks_[from].cell > cell) from = 0;
+  while (from < tracks_.size() && tracks_[from].cell < cell) ++from;
+  if (from == tracks_.size() || tracks_[from].cell != cell) [[unlikely]] {
+    add_track(from, cell);
   }
-  Track& t = tracks_.emplace_back();
-  t.cell = cell;
-  t.filter = L3Filter(weight_);
-  return t;
+  return tracks_[from];
+}
+
+void HandoverProcedure::add_track(std::size_t at, std::int32_t cell) {
+  Track fresh;
+  fresh.cell = cell;
+  fresh.filter = L3Filter(weight_);
+  tracks_.insert(tracks_.begin() + static_cast<std::ptrdiff_t>(at), fresh);
 }
 
 const HandoverProcedure::Track* HandoverProcedure::find(std::int32_t cell) const {
@@ -53,8 +61,9 @@ void HandoverProcedure::step(double t_s, std::span<const CellMeasurement> cells)
     serving_ = strongest_cell(cells);
     phase_ = Phase::kConnected;
   }
+  std::size_t from = 0;
   for (const CellMeasurement& m : cells) {
-    Track& t = track(m.cell);
+    Track& t = track(from, m.cell);
     t.rsrp_sum_mW += m.rsrp_mW;
     ++t.samples;
     t.last_sinr = m.sinr;

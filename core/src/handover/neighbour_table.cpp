@@ -4,15 +4,26 @@
 #include <numeric>
 #include <thread>
 
+#include "table_build.hpp"
+
 namespace skylink {
 
-std::span<const std::int32_t> NeighbourTable::cells_at(double x_m, double y_m) const {
-  const std::size_t sx = spec.nx() - 1, sy = spec.ny() - 1;
+TilePosition locate_tile(const GridSpec& spec, std::size_t nx, std::size_t ny, double x_m,
+                         double y_m) {
+  const std::size_t sx = nx - 1, sy = ny - 1;
   const double gx = std::clamp((x_m - spec.x_min_m) / spec.step_m, 0.0, static_cast<double>(sx));
   const double gy = std::clamp((y_m - spec.y_min_m) / spec.step_m, 0.0, static_cast<double>(sy));
-  const std::size_t i = std::min(static_cast<std::size_t>(gx), sx - 1);
-  const std::size_t j = std::min(static_cast<std::size_t>(gy), sy - 1);
-  const std::size_t tile = j * sx + i;
+  TilePosition t;
+  t.i = std::min(static_cast<std::size_t>(gx), sx - 1);
+  t.j = std::min(static_cast<std::size_t>(gy), sy - 1);
+  t.tile = t.j * sx + t.i;
+  t.fx = gx - static_cast<double>(t.i);
+  t.fy = gy - static_cast<double>(t.j);
+  return t;
+}
+
+std::span<const std::int32_t> NeighbourTable::cells_at(double x_m, double y_m) const {
+  const std::size_t tile = locate_tile(spec, x_m, y_m).tile;
   return {cells.data() + begin[tile], cells.data() + begin[tile + 1]};
 }
 
@@ -28,22 +39,13 @@ NeighbourTable build_neighbour_table(const LinkModel& model, const GridSpec& spe
     for (std::size_t j = first_row; j < ny; j += step) {
       for (std::size_t i = 0; i < nx; ++i) {
         model.compute_powers({spec.x(i), spec.y(j), spec.height_m}, ws);
-        std::iota(order.begin(), order.end(), 0);
-        std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep),
-                          order.end(), [&](std::int32_t a, std::int32_t b) {
-                            const double pa = ws.powers.mean_mW[a], pb = ws.powers.mean_mW[b];
-                            return pa > pb || (pa == pb && a < b);
-                          });
+        rank_strongest(ws.powers, keep, order);
         std::copy_n(order.begin(), keep,
                     strongest.begin() + static_cast<std::ptrdiff_t>((j * nx + i) * keep));
       }
     }
   };
-  const unsigned workers = std::max(1u, threads);
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(rows, w, workers);
-  rows(0, workers);
-  for (auto& t : pool) t.join();
+  on_threads(threads, rows);
 
   NeighbourTable table;
   table.spec = spec;
@@ -62,6 +64,7 @@ NeighbourTable build_neighbour_table(const LinkModel& model, const GridSpec& spe
       std::sort(tile.begin(), tile.end());
       tile.erase(std::unique(tile.begin(), tile.end()), tile.end());
       table.cells.insert(table.cells.end(), tile.begin(), tile.end());
+      table.max_cells_per_tile = std::max(table.max_cells_per_tile, tile.size());
       table.begin.push_back(static_cast<std::uint32_t>(table.cells.size()));
     }
   }

@@ -170,7 +170,16 @@ void LinkModel::compute_powers(const Position3& p, LinkWorkspace& ws) const {
 template <class Sink>
 void LinkModel::for_each_cell_power(const Position3& p, const std::int32_t* cells, std::size_t n,
                                     Sink&& sink) const {
-  const UmaAvCoefficients pl = uma_av_coefficients(p.z_m, carrier_GHz_);
+  // The a3 model asks for a few cells at a time at one height: the coefficients (logarithms
+  // of the height) of the last height asked on this thread are kept.
+  thread_local double last_height_m = -1.0, last_carrier_GHz = -1.0;
+  thread_local UmaAvCoefficients last;
+  if (p.z_m != last_height_m || carrier_GHz_ != last_carrier_GHz) {
+    last = uma_av_coefficients(p.z_m, carrier_GHz_);
+    last_height_m = p.z_m;
+    last_carrier_GHz = carrier_GHz_;
+  }
+  const UmaAvCoefficients& pl = last;
   for (std::size_t k = 0; k < n; ++k) {
     const auto cell = static_cast<Eigen::Index>(cells[k]);
     const int site = cell_site_[cell];

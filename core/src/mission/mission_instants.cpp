@@ -35,7 +35,6 @@ void Mission::walk_instants(const SpeedProfile& profile, double start_m, double 
     while (instant_s <= t + kTimeSlack_s) {
       const double into_s = instant_s - time_s_;
       const double s_m = std::min(end_m, start_m + profile.distance_at_time_m(into_s));
-      const Point2 xy = plan_.trajectory->position_at(s_m);
       const double speed_mps = profile.speed_at_time_mps(into_s);
       // The path sample the UAV is in: sample k holds from k spacing to (k + 1) spacing.
       const auto sample =
@@ -53,6 +52,7 @@ void Mission::walk_instants(const SpeedProfile& profile, double start_m, double 
         r.serving_cells.push_back(cell_id);
       }
       if (sink) {
+        const Point2 xy = plan_.trajectory->position_at(s_m);
         sink({instant_s, xy.x_m, xy.y_m, speed_mps, cell_id, state_.sinr_dB, state_.rate_bps,
               state_.disconnected});
       }

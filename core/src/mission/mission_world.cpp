@@ -77,18 +77,32 @@ std::shared_ptr<const MeasurementContext> MissionWorld::measurement_context(
     const HandoverConfig& config = scenario_.link.handover;
     auto built = std::make_shared<MeasurementContext>();
     built->link = &link_;
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     const auto t0 = std::chrono::steady_clock::now();
-    auto table = std::make_shared<const NeighbourTable>(
-        build_neighbour_table(link_, spec, static_cast<std::size_t>(config.measured_cells) + 1,
-                              std::max(1u, std::thread::hardware_concurrency())));
+    auto table = std::make_shared<const NeighbourTable>(build_neighbour_table(
+        link_, spec, static_cast<std::size_t>(config.measured_cells) + 1, threads));
+    // Interpolated candidate powers only with fading: without it the measurements are
+    // deterministic, and rank cells by their exact mean powers as the ideal model does.
+    auto powers =
+        config.fading ? std::make_shared<const TilePowers>(link_, table, threads) : nullptr;
+    auto states = std::make_shared<const CornerStates>(link_, spec, threads);
     const double tiles = static_cast<double>(table->begin.size() - 1);
     spdlog::info(
-        "a3: neighbour table h={} m: {:.0f} tiles of {} m, {:.1f} candidates each, "
-        "{:.1f} MB, built in {:.2f} s",
+        "a3: tile table h={} m: {:.0f} tiles of {} m, {:.1f} candidates each, "
+        "{:.1f} MB (cells {:.1f}, corner powers {:.1f}, corner states {:.1f}), {:.1f} % of "
+        "powers exact, {} hole-edge sub-grids, built in {:.2f} s",
         altitude_m, tiles, kNeighbourTile_m, static_cast<double>(table->cells.size()) / tiles,
+        static_cast<double>(table->memory_bytes() + (powers ? powers->memory_bytes() : 0) +
+                            states->memory_bytes()) /
+            1e6,
         static_cast<double>(table->memory_bytes()) / 1e6,
+        static_cast<double>(powers ? powers->memory_bytes() : 0) / 1e6,
+        static_cast<double>(states->memory_bytes()) / 1e6,
+        powers ? 100.0 * powers->exact_fraction() : 100.0, states->refined_pairs(),
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     built->neighbours = std::move(table);
+    built->tile_powers = std::move(powers);
+    built->corner_states = std::move(states);
     built->config = config;
     built->carrier_GHz = scenario_.network.carrier_GHz;
     built->nakagami_m_los = scenario_.channel.nakagami_m_los;

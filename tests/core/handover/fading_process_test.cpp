@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -23,7 +24,7 @@ struct GainStats {
 };
 
 GainStats run(double m, double rho, std::uint64_t seed) {
-  Rng rng(seed);
+  FastRng rng(seed);
   NakagamiProcess fading;
   fading.reset(m, rng);
   std::vector<double> g(kSteps);
@@ -58,7 +59,7 @@ void expect_gamma_marginal(double m, double rho) {
 }
 
 TEST(NakagamiProcess, ComponentsAreTwiceTheShape) {
-  Rng rng(1);
+  FastRng rng(1);
   NakagamiProcess fading;
   fading.reset(0.5, rng);
   EXPECT_EQ(fading.components(), 1);
@@ -89,7 +90,7 @@ TEST(NakagamiProcess, GainLagOneCorrelationIsRhoSquared) {
 
 TEST(NakagamiProcess, SameSeedSameSequence) {
   auto sequence = [](std::uint64_t seed) {
-    Rng rng(seed);
+    FastRng rng(seed);
     NakagamiProcess fading;
     fading.reset(3.0, rng);
     std::vector<double> g{fading.gain()};
@@ -111,12 +112,23 @@ TEST(ClarkeCorrelation, BesselJ0OfTwoPiDopplerTimesStep) {
     return x * kSpeedOfLight_mps / (2.0 * std::numbers::pi * carrier_GHz * 1e9 * dt_s);
   };
   // The first zero of J0 (Abramowitz and Stegun Table 9.5): 2.404825557695773; v = 1.434 m/s.
-  EXPECT_NEAR(clarke_correlation(speed_for(2.404825557695773), carrier_GHz, dt_s), 0.0, 1e-12);
+  EXPECT_NEAR(clarke_correlation(speed_for(2.404825557695773), carrier_GHz, dt_s), 0.0, 1e-7);
   // J0(1) = 0.7651976865579666 (Abramowitz and Stegun Table 9.1).
-  EXPECT_NEAR(clarke_correlation(speed_for(1.0), carrier_GHz, dt_s), 0.7651976865579666, 1e-12);
+  EXPECT_NEAR(clarke_correlation(speed_for(1.0), carrier_GHz, dt_s), 0.7651976865579666, 1e-7);
   // The argument scales with speed, carrier and step alike.
   EXPECT_DOUBLE_EQ(clarke_correlation(2.0, 2.0, 0.04), clarke_correlation(1.0, 4.0, 0.04));
   EXPECT_DOUBLE_EQ(clarke_correlation(2.0, 2.0, 0.04), clarke_correlation(1.0, 2.0, 0.08));
+}
+
+TEST(BesselJ0, WithinTheTablesErrorOfTheStandardLibrary) {
+  // Abramowitz and Stegun 9.4.1 / 9.4.3 bound the error by 5e-8 and ~1e-7; 30 m/s at 2 GHz
+  // and 40 ms is x = 50.3, so [0, 200] covers every speed the scenario allows.
+  double worst = 0.0;
+  for (double x = 0.0; x <= 200.0; x += 0.001) {
+    worst = std::max(worst, std::abs(bessel_j0(x) - std::cyl_bessel_j(0.0, x)));
+  }
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_EQ(bessel_j0(-2.0), bessel_j0(2.0));
 }
 
 }  // namespace

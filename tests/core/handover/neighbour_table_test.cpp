@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "a3_small_world.hpp"
 #include "skylink/mission/mission_world.hpp"
 #include "skylink/mobility/random.hpp"
 #include "skylink/radiomap/radio_map.hpp"
@@ -14,16 +15,8 @@
 namespace skylink {
 namespace {
 
-// The default network on a 2 km x 2 km area.
 const MissionWorld& world() {
-  static const MissionWorld w([] {
-    Scenario s;
-    s.network.area_m = {2000.0, 2000.0};
-    s.link.handover.model = "a3";
-    s.radio_map.cache_dir = "none";
-    return s;
-  }());
-  return w;
+  return test::a3_small_world();
 }
 
 GridSpec tile_spec(double step_m) {

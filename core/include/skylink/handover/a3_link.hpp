@@ -32,6 +32,7 @@ class A3Link {
 
  private:
   double l1_period_s_;
+  std::shared_ptr<const CornerStates> corner_states_;
   MeasurementModel measurement_;
   HandoverProcedure procedure_;
   std::vector<CellMeasurement> cells_;

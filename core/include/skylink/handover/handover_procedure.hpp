@@ -46,8 +46,9 @@ class HandoverProcedure {
  public:
   explicit HandoverProcedure(const HandoverConfig& config);
 
-  // One L1 instant at mission time t_s (instants come in increasing order). The first
-  // instant attaches to the strongest measured cell. The serving cell must be measured.
+  // One L1 instant at mission time t_s (instants come in increasing order); cells in
+  // increasing cell index are found fastest. The first instant attaches to the strongest
+  // measured cell. The serving cell must be measured.
   void step(double t_s, std::span<const CellMeasurement> cells);
 
   std::int32_t serving() const { return serving_; }  // -1 while re-establishing
@@ -68,7 +69,9 @@ class HandoverProcedure {
     double entered_s = -1.0;  // when A3's entering condition began to hold; < 0: not held
   };
 
-  Track& track(std::int32_t cell);
+  // The track of `cell`, made if new; from: where to start looking, moved to it.
+  Track& track(std::size_t& from, std::int32_t cell);
+  void add_track(std::size_t at, std::int32_t cell);
   const Track* find(std::int32_t cell) const;
   void l3_instant(double t_s);
   void monitor_radio_link(double t_s);
@@ -86,7 +89,7 @@ class HandoverProcedure {
   double weight_;
   int l1_per_l3_;
   int l1_count_ = 0;
-  std::vector<Track> tracks_;
+  std::vector<Track> tracks_;  // by cell index
   double serving_sinr_sum_ = 0.0;
   int serving_sinr_samples_ = 0;
 

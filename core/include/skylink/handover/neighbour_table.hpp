@@ -19,10 +19,26 @@ namespace skylink {
 // over which cells' ranks change.
 inline constexpr double kNeighbourTile_m = 25.0;
 
+// Where a point falls among the tiles: tile (i, j), its index j * (nx - 1) + i, and the
+// point's offsets fx, fy in [0, 1] from the tile's corner (i, j).
+struct TilePosition {
+  std::size_t i = 0, j = 0, tile = 0;
+  double fx = 0.0, fy = 0.0;
+};
+
+// The tile holding (x, y) on the corner grid spec of nx by ny points; a point on the area's
+// edge or a rounding error outside it reads the nearest tile.
+TilePosition locate_tile(const GridSpec& spec, std::size_t nx, std::size_t ny, double x_m,
+                         double y_m);
+inline TilePosition locate_tile(const GridSpec& spec, double x_m, double y_m) {
+  return locate_tile(spec, spec.nx(), spec.ny(), x_m, y_m);
+}
+
 struct NeighbourTable {
   GridSpec spec;                     // tile corners: the grid's points
   std::vector<std::uint32_t> begin;  // per tile (j * (nx - 1) + i), CSR into cells
   std::vector<std::int32_t> cells;   // sorted by cell index within a tile
+  std::size_t max_cells_per_tile = 0;
 
   // The candidates of the tile holding (x, y); a point on the area's edge or a rounding
   // error outside it reads the nearest tile.

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <random>
 
+#include "skylink/mobility/ziggurat_normal.hpp"
+
 namespace skylink {
 
 // Standard normals by the Marsaglia polar method (Marsaglia & Bray 1964) from uniforms on
@@ -52,6 +54,11 @@ class Rng {
   // Standard normal (PolarNormal).
   double standard_normal() {
     return normal_([this] { return uniform01(); });
+  }
+  // Standard normal by the ziggurat (ziggurat_normal.hpp): another stream of normals from the
+  // same bits, for the a3 model's fast fading.
+  double ziggurat_normal() {
+    return ZigguratNormal{}([this] { return next_u64(); });
   }
 
   // An independent seed for stream `stream` of a run seeded with `seed`: splitmix64
