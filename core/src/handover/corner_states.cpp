@@ -22,24 +22,17 @@ double lerp2(double fx, double fy, const double (&v)[4]) {
 
 CornerStates::CornerStates(const LinkModel& model, const GridSpec& spec, unsigned threads)
     : spec_(spec), nx_(spec.nx()), ny_(spec.ny()), target_rate_bps_(model.target_rate_bps()) {
-  const std::size_t nx = nx_, ny = ny_;
   const std::size_t keep = std::min(kCornerCells, model.cell_count());
-  states_.resize(nx * ny * kCornerCells);
-  on_threads(threads, [&](std::size_t first_row, std::size_t step) {
-    LinkWorkspace ws = model.make_workspace();
-    std::vector<std::int32_t> order(model.cell_count());
-    for (std::size_t j = first_row; j < ny; j += step) {
-      for (std::size_t i = 0; i < nx; ++i) {
-        model.compute_powers({spec.x(i), spec.y(j), spec.height_m}, ws);
-        rank_strongest(ws.powers, keep, order);
-        State* out = states_.data() + (j * nx + i) * kCornerCells;
+  states_.resize(nx_ * ny_ * kCornerCells);
+  for_each_point_ranked(
+      model, spec, keep, threads,
+      [&](std::size_t i, std::size_t j, LinkWorkspace& ws, const std::vector<std::int32_t>& order) {
+        State* out = states_.data() + (j * nx_ + i) * kCornerCells;
         for (std::size_t k = 0; k < keep; ++k) {
           const LinkMetrics m = model.metrics(ws, static_cast<std::size_t>(order[k]));
           out[k] = {order[k], static_cast<float>(m.sinr_dB), static_cast<float>(m.rate_bps)};
         }
-      }
-    }
-  });
+      });
   refine_hole_edges(model, threads);
 }
 

@@ -33,19 +33,13 @@ NeighbourTable build_neighbour_table(const LinkModel& model, const GridSpec& spe
   const std::size_t keep = std::min(per_corner, model.cell_count());
   // The strongest `keep` cells of every corner point, row-major.
   std::vector<std::int32_t> strongest(nx * ny * keep);
-  auto rows = [&](std::size_t first_row, std::size_t step) {
-    LinkWorkspace ws = model.make_workspace();
-    std::vector<std::int32_t> order(model.cell_count());
-    for (std::size_t j = first_row; j < ny; j += step) {
-      for (std::size_t i = 0; i < nx; ++i) {
-        model.compute_powers({spec.x(i), spec.y(j), spec.height_m}, ws);
-        rank_strongest(ws.powers, keep, order);
-        std::copy_n(order.begin(), keep,
-                    strongest.begin() + static_cast<std::ptrdiff_t>((j * nx + i) * keep));
-      }
-    }
-  };
-  on_threads(threads, rows);
+  for_each_point_ranked(model, spec, keep, threads,
+                        [&](std::size_t i, std::size_t j, const LinkWorkspace& /*ws*/,
+                            const std::vector<std::int32_t>& order) {
+                          std::copy_n(
+                              order.begin(), keep,
+                              strongest.begin() + static_cast<std::ptrdiff_t>((j * nx + i) * keep));
+                        });
 
   NeighbourTable table;
   table.spec = spec;

@@ -8,7 +8,8 @@
 #include <thread>
 #include <vector>
 
-#include "skylink/link/cell_powers.hpp"
+#include "skylink/link/link_model.hpp"
+#include "skylink/radiomap/grid.hpp"
 
 namespace skylink {
 
@@ -35,6 +36,25 @@ void on_threads(unsigned threads, Work&& work) {
     pool.emplace_back(work, std::size_t{w}, std::size_t{workers});
   work(std::size_t{0}, std::size_t{workers});
   for (auto& t : pool) t.join();
+}
+
+// At every point (i, j) of spec's grid, on `threads` threads: the network's powers there
+// (in ws) and its `keep` strongest cells (order[0, keep)), for visit(i, j, ws, order).
+template <class Visit>
+void for_each_point_ranked(const LinkModel& model, const GridSpec& spec, std::size_t keep,
+                           unsigned threads, Visit&& visit) {
+  const std::size_t nx = spec.nx(), ny = spec.ny();
+  on_threads(threads, [&](std::size_t first_row, std::size_t step) {
+    LinkWorkspace ws = model.make_workspace();
+    std::vector<std::int32_t> order(model.cell_count());
+    for (std::size_t j = first_row; j < ny; j += step) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        model.compute_powers({spec.x(i), spec.y(j), spec.height_m}, ws);
+        rank_strongest(ws.powers, keep, order);
+        visit(i, j, ws, static_cast<const std::vector<std::int32_t>&>(order));
+      }
+    }
+  });
 }
 
 }  // namespace skylink
