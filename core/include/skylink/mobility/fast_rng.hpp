@@ -2,8 +2,8 @@
 // per mission: xoshiro256++ (Blackman and Vigna, "Scrambled Linear Pseudorandom Number
 // Generators", ACM Trans. Math. Softw. 47(4), 2021), seeded through splitmix64 as its
 // authors recommend, with random.hpp's conversions to doubles and the ziggurat's normals.
-// About 1 ns per 64-bit word, against std::mt19937_64's ~6 on these machines; like it, the
-// same bits everywhere.
+// About 1 ns per 64-bit word, against std::mt19937_64's ~6 (docs/performance.md); like it,
+// the same bits everywhere.
 #pragma once
 
 #include <cstdint>
@@ -45,7 +45,7 @@ class FastRng {
   static constexpr std::uint64_t kGamma = 0x9E3779B97F4A7C15ULL;
   // The four state words 16 bytes apart: stored side by side, GCC packs their stores into
   // one vector store (vpinsrq, vinserti128), which doubles the cost of a fading step on
-  // these machines' CPUs (bench: 193 against 93 ns for nine steps).
+  // a znver3 CPU (docs/performance.md: 193 against 93 ns for nine fading steps).
   alignas(16) std::uint64_t s0_;
   alignas(16) std::uint64_t s1_;
   alignas(16) std::uint64_t s2_;
