@@ -13,11 +13,6 @@ namespace {
 
 constexpr std::size_t kSubPoints = CornerStates::kSubdivisions + 1;
 
-// Bilinear interpolation over corners (0, 0), (1, 0), (0, 1), (1, 1).
-double lerp2(double fx, double fy, const double (&v)[4]) {
-  return (v[0] * (1.0 - fx) + v[1] * fx) * (1.0 - fy) + (v[2] * (1.0 - fx) + v[3] * fx) * fy;
-}
-
 }  // namespace
 
 CornerStates::CornerStates(const LinkModel& model, const GridSpec& spec, unsigned threads)
@@ -48,7 +43,7 @@ bool CornerStates::clear_of_target(const double (&rate_bps)[4], double hole_band
 }
 
 void CornerStates::refine_hole_edges(const LinkModel& model, unsigned threads) {
-  const std::size_t nx = nx_, sx = nx - 1, tiles = sx * (ny_ - 1);
+  const std::size_t sx = nx_ - 1, tiles = sx * (ny_ - 1);
   // Per tile, its cells held at all four corners and not clear of the target: each gets a
   // sub-grid of exact states.
   std::vector<std::vector<std::int32_t>> cells(tiles);
@@ -57,8 +52,7 @@ void CornerStates::refine_hole_edges(const LinkModel& model, unsigned threads) {
     LinkWorkspace ws = model.make_workspace();
     for (std::size_t tile = first_tile; tile < tiles; tile += step) {
       const std::size_t i = tile % sx, j = tile / sx;
-      const std::size_t points[4] = {j * nx + i, j * nx + i + 1, (j + 1) * nx + i,
-                                     (j + 1) * nx + i + 1};
+      const auto points = corner_points(i, j);
       for (std::size_t k = 0; k < kCornerCells; ++k) {
         const std::int32_t cell = states_[points[0] * kCornerCells + k].cell;
         if (cell < 0) continue;
@@ -102,6 +96,10 @@ void CornerStates::refine_hole_edges(const LinkModel& model, unsigned threads) {
   }
 }
 
+std::array<std::size_t, 4> CornerStates::corner_points(std::size_t i, std::size_t j) const {
+  return {j * nx_ + i, j * nx_ + i + 1, (j + 1) * nx_ + i, (j + 1) * nx_ + i + 1};
+}
+
 const CornerStates::State* CornerStates::find(std::size_t point, std::int32_t cell) const {
   const State* first = states_.data() + point * kCornerCells;
   for (const State* s = first; s != first + kCornerCells; ++s) {
@@ -114,9 +112,7 @@ bool CornerStates::state(const Position3& p, std::int32_t cell, LinkState& out,
                          double sub_band_rel) const {
   if (p.z_m != spec_.height_m) return false;
   const TilePosition at = locate_tile(spec_, nx_, ny_, p.x_m, p.y_m);
-  const std::size_t nx = nx_;
-  const std::size_t points[4] = {at.j * nx + at.i, at.j * nx + at.i + 1, (at.j + 1) * nx + at.i,
-                                 (at.j + 1) * nx + at.i + 1};
+  const auto points = corner_points(at.i, at.j);
   double sinr_dB[4], rate_bps[4];
   for (int k = 0; k < 4; ++k) {
     const State* s = find(points[k], cell);

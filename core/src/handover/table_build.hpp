@@ -13,6 +13,13 @@
 
 namespace skylink {
 
+// Bilinear interpolation over a square's corners (0, 0), (1, 0), (0, 1), (1, 1), at fx, fy in
+// [0, 1]: the tables' values inside a tile or a sub-square.
+template <class Corners>
+double lerp2(double fx, double fy, const Corners& v) {
+  return (v[0] * (1.0 - fx) + v[1] * fx) * (1.0 - fy) + (v[2] * (1.0 - fx) + v[3] * fx) * fy;
+}
+
 // The `keep` strongest cells by mean power into order[0, keep), ties to the lower index.
 // order must have one slot per cell.
 inline void rank_strongest(const CellPowers& powers, std::size_t keep,

@@ -15,17 +15,13 @@ constexpr double kDbToNeper = std::numbers::ln10 / 10.0;  // 10^(x/10) = exp(x *
 // Where the interpolation is checked inside a tile (fractions of its side, both axes).
 constexpr double kCheckOffsets[] = {0.25, 0.5, 0.75};
 
-double lerp2(double fx, double fy, const std::array<float, 4>& v) {
-  return (v[0] * (1.0 - fx) + v[1] * fx) * (1.0 - fy) + (v[2] * (1.0 - fx) + v[3] * fx) * fy;
-}
-
 }  // namespace
 
 TilePowers::TilePowers(const LinkModel& model, std::shared_ptr<const NeighbourTable> table,
                        unsigned threads)
     : table_(std::move(table)), nx_(table_->spec.nx()), ny_(table_->spec.ny()) {
   const NeighbourTable& t = *table_;
-  const std::size_t sx = t.spec.nx() - 1, tiles = t.begin.size() - 1;
+  const std::size_t sx = nx_ - 1, tiles = t.begin.size() - 1;
   const std::size_t entries = t.cells.size();
   los_dB_.resize(entries);
   nlos_dB_.resize(entries);
@@ -94,17 +90,16 @@ std::span<const std::int32_t> TilePowers::powers_at(const Position3& p, double* 
       exact.push_back(static_cast<std::int32_t>(k));
       continue;
     }
-    const double fx = at.fx, fy = at.fy;
     // In single precision, as stored: expf is the cheaper exponential.
-    los_mW[k] = std::exp(static_cast<float>(kDbToNeper * lerp2(fx, fy, los_dB_[e])));
+    los_mW[k] = std::exp(static_cast<float>(kDbToNeper * lerp2(at.fx, at.fy, los_dB_[e])));
     if (nlos_dB_.empty()) {
       nlos_mW[k] = los_mW[k];
       los_probability[k] = 1.0;
     } else {
-      nlos_mW[k] = std::exp(kDbToNeper * lerp2(fx, fy, nlos_dB_[e]));
+      nlos_mW[k] = std::exp(kDbToNeper * lerp2(at.fx, at.fy, nlos_dB_[e]));
       const Corners& q = los_probability_[e];
       const bool sure = q[0] == 1.0f && q[1] == 1.0f && q[2] == 1.0f && q[3] == 1.0f;
-      los_probability[k] = sure ? 1.0 : std::min(1.0, lerp2(fx, fy, q));
+      los_probability[k] = sure ? 1.0 : std::min(1.0, lerp2(at.fx, at.fy, q));
     }
   }
   return {t.cells.data() + first, t.cells.data() + last};

@@ -13,6 +13,7 @@
 // error, bench/a3_statistics the handover statistics (docs/performance.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -66,6 +67,8 @@ class CornerStates {
     std::uint32_t first = 0;  // into sub_states_: (kSubdivisions + 1)^2 points, row-major
   };
 
+  // The corner points of tile (i, j): (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1).
+  std::array<std::size_t, 4> corner_points(std::size_t i, std::size_t j) const;
   const State* find(std::size_t point, std::int32_t cell) const;
   // Whether corner rates (r[0..3]) are clear of the band and on one side of the target.
   bool clear_of_target(const double (&rate_bps)[4], double hole_band_rel) const;
