@@ -1,5 +1,8 @@
 #include "skylink/dds/participant.hpp"
 
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -111,8 +114,9 @@ bool forget(std::vector<T*>& list, const T* entity) {
 // StatusMask::none(), which keeps every entity's statuses away from this listener.
 class Participant::DiscoveryListener final : public fdds::DomainParticipantListener {
  public:
-  explicit DiscoveryListener(std::function<void(const ParticipantEvent&)> callback)
-      : callback_(std::move(callback)) {}
+  DiscoveryListener(std::function<void(const ParticipantEvent&)> on_participant,
+                    std::function<void(const EndpointEvent&)> on_endpoint)
+      : callback_(std::move(on_participant)), on_endpoint_(std::move(on_endpoint)) {}
 
   void onParticipantAuthentication(
       fdds::DomainParticipant*,
@@ -155,10 +159,40 @@ class Participant::DiscoveryListener final : public fdds::DomainParticipantListe
     if (callback_) callback_(event);
   }
 
+  void on_publisher_discovery(fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    if (!on_endpoint_) return;
+    EndpointEvent event = endpoint_event(info.info, true);
+    event.present = info.status != Status::REMOVED_WRITER;
+    on_endpoint_(event);
+  }
+
+  void on_subscriber_discovery(fdds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERY_STATUS;
+    if (!on_endpoint_) return;
+    EndpointEvent event = endpoint_event(info.info, false);
+    event.present = info.status != Status::REMOVED_READER;
+    on_endpoint_(event);
+  }
+
  private:
+  template <class ProxyData>
+  static EndpointEvent endpoint_event(const ProxyData& data, bool writer) {
+    EndpointEvent event;
+    event.guid = data.guid();
+    event.topic_name = data.topicName().to_string();
+    event.type_name = data.typeName().to_string();
+    event.partitions = data.m_qos.m_partition.names();
+    event.writer = writer;
+    return event;
+  }
+
   static constexpr std::size_t kMaxRefusedLogged = 4096;
 
   std::function<void(const ParticipantEvent&)> callback_;
+  std::function<void(const EndpointEvent&)> on_endpoint_;
   std::mutex refused_mutex_;
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> refused_;  // logged already
 };
@@ -183,8 +217,9 @@ Participant::Participant(const ParticipantConfig& config) : config_(config) {
   }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const std::string where = "domain " + std::to_string(config_.domain_id) + ": ";
-  if (config_.on_participant || config_.security.enabled) {
-    discovery_listener_ = std::make_unique<DiscoveryListener>(config_.on_participant);
+  if (config_.on_participant || config_.on_endpoint || config_.security.enabled) {
+    discovery_listener_ =
+        std::make_unique<DiscoveryListener>(config_.on_participant, config_.on_endpoint);
   }
   participant_ =
       &check_created(factory->create_participant(config_.domain_id, qos, discovery_listener_.get(),

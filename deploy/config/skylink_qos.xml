@@ -3,7 +3,8 @@
   Skylink DDS QoS profiles (Fast DDS 2.9 XML profiles format).
 
   One profile per (topic, side), applied by name by the DDS library (dds/), plus the
-  readers of a shard (skylink_<topic>_reader_shard, at the end):
+  readers of a shard (skylink_<topic>_reader_shard) and of skylink-monitor
+  (skylink_<topic>_reader_monitor), at the end:
     skylink_participant
     skylink_registration_writer          (agent)    skylink_registration_reader          (service)
     skylink_registration_status_writer   (service)  skylink_registration_status_reader   (agent)
@@ -550,6 +551,133 @@
       <qos>
         <reliability>
           <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+
+    <!-- ================================================================================
+         skylink-monitor (docs/monitor.md): a read-only participant that watches the fleet.
+         It must never slow the fleet down: on the hot-path topics it reads BEST_EFFORT,
+         so a monitor that falls behind loses samples of its own and the writers neither
+         wait for its acknowledgements nor resend to it (a KEEP_ALL batch writer would
+         block on a slow reliable reader). Statuses are RELIABLE and TRANSIENT_LOCAL: a
+         monitor that starts late still learns every UAV's state; their writer keeps one
+         sample per instance, so a slow monitor cannot hold it up either.
+         `skylink-monitor echo` reads one UAV's link_kpi with the agents' own reliable
+         profile (skylink_link_kpi_reader) through a content filter instead.
+         ================================================================================ -->
+    <!-- One status per registration: the last one tells the state. -->
+    <data_reader profile_name="skylink_registration_status_reader_monitor">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+    </data_reader>
+    <!-- The latest KPI of each UAV is all a viewer needs. -->
+    <data_reader profile_name="skylink_link_kpi_reader_monitor">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+    <!-- The latest command of each UAV, for its speed and the command rate. -->
+    <data_reader profile_name="skylink_speed_command_reader_monitor">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>10000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+    <!-- One instance per agent process (batch): no instance bound, as for the batch readers. -->
+    <data_reader profile_name="skylink_link_kpi_batch_reader_monitor">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>4</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+    </data_reader>
+    <!-- As link_kpi_batch. -->
+    <data_reader profile_name="skylink_speed_command_batch_reader_monitor">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>4</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
         </reliability>
         <durability>
           <kind>VOLATILE</kind>

@@ -9,6 +9,8 @@
 // entity first (delete_writer / delete_reader) or keep the listener alive longer than this.
 #pragma once
 
+#include <fastdds/rtps/common/Guid.h>
+
 #include <array>
 #include <cstdint>
 #include <fastdds/dds/core/status/StatusMask.hpp>
@@ -42,6 +44,16 @@ struct ParticipantEvent {
   bool present = true;
 };
 
+// A remote writer or reader appeared (present) or went away, on any topic of the domain.
+struct EndpointEvent {
+  eprosima::fastrtps::rtps::GUID_t guid;
+  std::string topic_name;
+  std::string type_name;
+  std::vector<std::string> partitions;  // empty: the default partition
+  bool writer = true;                   // false: a reader
+  bool present = true;
+};
+
 struct ParticipantConfig {
   std::uint32_t domain_id = 0;   // DDS domain; 0..232 with the default port mapping
   std::string qos_file;          // Fast DDS profiles XML; "" = the embedded skylink_qos.xml
@@ -53,6 +65,9 @@ struct ParticipantConfig {
   // Called from a Fast DDS discovery thread for every remote participant that appears or
   // leaves; must be quick and not call back into this Participant. Empty = not asked.
   std::function<void(const ParticipantEvent&)> on_participant;
+  // The same, from the same threads and with the same rules, for every remote writer and
+  // reader that appears or leaves. Empty = not asked.
+  std::function<void(const EndpointEvent&)> on_endpoint;
   // DDS Security (security.hpp). Enabled: the files are checked before the participant is
   // created (SecurityError names every bad file) and the builtin plugins are configured;
   // every remote participant that fails authentication is logged ("dds" logger, warn).
