@@ -16,6 +16,9 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # plots
   gnuplot-nox
+  # skylink-monitor's web page (civetweb comes with prometheus-cpp) and its browser test;
+  # the service's /metrics and systemd notifications
+  prometheus-cpp-dev libcivetweb-dev chromium libsystemd-dev
   # multi-host tests (network namespaces) and process accounting
   iproute2 procps
 )

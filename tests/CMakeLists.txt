@@ -18,7 +18,7 @@ endfunction()
 # tests/netsvc for services/netsvc, tests/agent for clients/agent, and so on. The order
 # matters: netsvc and agent use the DDS test harness of tests/dds.
 file(GLOB core_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
-foreach(dir ${core_test_dirs} cli dds netsvc agent e2e netns stress bench)
+foreach(dir ${core_test_dirs} cli dds netsvc agent monitor e2e netns stress bench)
   get_filename_component(dir ${dir} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

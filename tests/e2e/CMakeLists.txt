@@ -78,3 +78,14 @@ skylink_add_e2e_test(security_owners security_owners.sh)
 foreach(case refused roles)
   skylink_add_e2e_test(security_${case} security_${case}.sh $<TARGET_FILE:skylink-hostile-peer>)
 endforeach()
+
+# skylink-monitor against a real fleet: its options, list, echo (against the agent's
+# segments.csv, field by field), hz and top.
+if(TARGET skylink-monitor)
+  skylink_add_e2e_test(monitor monitor.sh $<TARGET_FILE:skylink-monitor>)
+endif()
+# The live web page in a real browser (headless Chromium): what it shows equals what the
+# service published, and bad or greedy viewers do not touch the fleet.
+if(TARGET skylink-monitor)
+  skylink_add_e2e_test(monitor_web monitor_web.sh $<TARGET_FILE:skylink-monitor>)
+endif()
