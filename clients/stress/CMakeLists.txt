@@ -5,6 +5,7 @@ add_library(skylink_stress STATIC
   src/faulty_worker.cpp
   src/healthy_worker.cpp
   src/loop_log.cpp
+  src/metrics_scrape.cpp
   src/process_usage.cpp
   src/stress_options.cpp
   src/stress_report.cpp

@@ -62,6 +62,13 @@ service:
   # dropped commands by reason). 0 = no summary. Allowed [0, 86400] s. Flag: --summary-period.
   summary_period_s: 5.0
 
+  # Prometheus metrics on ADDRESS:PORT/metrics (GET): UAVs by state, registrations, rejections
+  # and dropped commands by reason, KPIs, missions, the segment compute time and the loop
+  # latency as histograms, the shard's uav_ids (docs/deploy.md, "Metrics"). "" = none.
+  # Port 0 takes any free one (the log says which). Bind to 127.0.0.1 unless the scraper
+  # runs on another host: the endpoint has no authentication. Flag: --metrics.
+  metrics_listen: ""
+
   # Bounds on one registration; one over a bound is refused with REASON_INVALID_FIELD naming
   # the registration field to change, its value and the range this service allows.
   #

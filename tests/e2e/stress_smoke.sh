@@ -29,6 +29,19 @@ grep -qE 'missions       done 54  expired 0 .*\(faulty: 4 done, 2 expired\)' "$t
 grep -qE 'KPIs           segments 540  lost 0  duplicated 0  out of order 0' "$tmp/stdout.txt" ||
   fail "KPI counts are not 540 / 0 / 0 / 0"
 grep -qE 'bad_speed=[1-9]' "$tmp/stdout.txt" || fail "the service dropped no lying command"
+# The service's own figures, scraped from its /metrics, against what the agents counted: the
+# same 60 registrations, 54 + 4 missions done and the 2 dying ones expired; a KPI for every
+# accepted command, and the commands not accepted are the dropped ones.
+says=$(grep -E '^  service says ' "$tmp/stdout.txt") || fail "no figures from the service's /metrics"
+[[ $says =~ registrations\ accepted\ 60\ \ missions\ done\ 58\ \ expired\ 2\ \ KPIs\ ([0-9]+)\ \ commands\ ([0-9]+)\ of\ ([0-9]+)\ accepted ]] ||
+  fail "the service's /metrics disagree with the agents: $says"
+kpis=${BASH_REMATCH[1]} accepted=${BASH_REMATCH[2]} received=${BASH_REMATCH[3]}
+((kpis == accepted)) || fail "/metrics: $kpis KPIs published for $accepted commands accepted"
+drops=0
+for n in $(grep -E '^  service drops ' "$tmp/stdout.txt" | grep -oE '=[0-9]+' | tr -d =); do
+  drops=$((drops + n))
+done
+((received - accepted == drops)) || fail "/metrics: $received - $accepted commands, $drops dropped"
 for f in stress.json summary.txt timeline.csv; do
   [[ -s "$tmp/out/$f" ]] || fail "$f missing"
 done

@@ -50,6 +50,33 @@ TEST(NetsvcLifecycle, BadConfigurationIsRefusedAtConfigure) {
   EXPECT_EQ(service.lifecycle(), Lifecycle::unconfigured);
 }
 
+TEST(NetsvcLifecycle, AMetricsPortInUseFailsConfigureAndRollsBack) {
+  NetsvcConfig config = test_config();
+  config.service.metrics_listen = "127.0.0.1:0";  // any free port
+  NetworkService first(config);
+  first.configure();
+  const int port = first.metrics_port();
+  ASSERT_GT(port, 0);
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  config.service.metrics_listen = address;
+  {
+    NetworkService second(config);
+    try {
+      second.configure();
+      FAIL() << "expected the port in use to be refused";
+    } catch (const std::runtime_error& e) {
+      const std::string text = e.what();
+      EXPECT_NE(text.find("service.metrics_listen: cannot listen on " + address), std::string::npos)
+          << text;
+    }
+    EXPECT_EQ(second.lifecycle(), Lifecycle::unconfigured);
+  }
+  first.shutdown();  // frees the port: a service on it now starts
+  NetworkService third(config);
+  third.configure();
+  EXPECT_EQ(third.metrics_port(), port);
+}
+
 TEST(NetsvcLifecycle, DeactivateDisposesAndReactivateServesAgain) {
   const Scenario scenario = small_scenario();
   NetworkService service(test_config(scenario));

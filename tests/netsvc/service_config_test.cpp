@@ -61,6 +61,7 @@ TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
   EXPECT_EQ(c.worker_threads, d.worker_threads);
   EXPECT_EQ(c.max_uavs, d.max_uavs);
   EXPECT_EQ(c.summary_period_s, d.summary_period_s);
+  EXPECT_EQ(c.metrics_listen, d.metrics_listen);
   EXPECT_EQ(c.max_path_vertices, d.max_path_vertices);
   EXPECT_EQ(c.max_segment_samples, d.max_segment_samples);
   EXPECT_EQ(c.altitudes_m, d.altitudes_m);
@@ -239,6 +240,24 @@ TEST(ServiceConfig, RangesAreCheckedWithValueAndAllowedRange) {
   }
 }
 
+TEST(ServiceConfig, MetricsListenIsAnAddressAndAPort) {
+  for (const char* good : {"127.0.0.1:9464", "0.0.0.0:0", "[::1]:65535", "localhost:80"}) {
+    ServiceConfig c;
+    c.metrics_listen = good;
+    EXPECT_TRUE(validate_service_config(c).empty()) << good;
+  }
+  for (const char* bad :
+       {"9464", ":9464", "127.0.0.1:", "127.0.0.1:65536", "host:port", "127.0.0.1:123456"}) {
+    ServiceConfig c;
+    c.metrics_listen = bad;
+    const FieldErrors errors = validate_service_config(c);
+    const FieldError* e = find_field(errors, "service.metrics_listen");
+    ASSERT_NE(e, nullptr) << bad;
+    EXPECT_EQ(e->value, bad);
+    EXPECT_NE(e->allowed.find("ADDRESS:PORT with a port of 0..65535"), std::string::npos);
+  }
+}
+
 TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   ServiceConfig c;
   c.domain_id = 42;
@@ -252,6 +271,7 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   c.worker_threads = 7;
   c.max_uavs = 123;
   c.summary_period_s = 0.0;
+  c.metrics_listen = "127.0.0.1:9464";
   c.max_path_vertices = 777;
   c.max_segment_samples = 1;
   c.altitudes_m = {150.0, 100.0 / 3.0};
@@ -269,6 +289,7 @@ TEST(ServiceConfig, EffectiveYamlReadsBackTheSame) {
   EXPECT_EQ(load.config.command_deadline_s, c.command_deadline_s);
   EXPECT_EQ(load.config.worker_threads, c.worker_threads);
   EXPECT_EQ(load.config.max_uavs, c.max_uavs);
+  EXPECT_EQ(load.config.metrics_listen, c.metrics_listen);
   EXPECT_EQ(load.config.max_path_vertices, c.max_path_vertices);
   EXPECT_EQ(load.config.max_segment_samples, c.max_segment_samples);
   EXPECT_EQ(load.config.altitudes_m, c.altitudes_m);

@@ -8,3 +8,5 @@ skylink_add_test(stress_report_test stress_report_test.cpp LIBS skylink_stress)
 skylink_add_test(stress_shards_test stress_shards_test.cpp LIBS skylink_stress)
 # --plot: stress.png drawn from the closed timeline.csv; a plot not drawn is reported.
 skylink_add_test(stress_plot_test stress_plot_test.cpp LIBS skylink_stress)
+# The service's /metrics as skylink-stress reads them.
+skylink_add_test(stress_metrics_scrape_test metrics_scrape_test.cpp LIBS skylink_stress)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <thread>
@@ -24,14 +25,28 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kServiceReadyLimit = std::chrono::seconds(120);
 constexpr auto kStopGrace = std::chrono::seconds(20);
+constexpr auto kMetricsScrapeTimeout = std::chrono::milliseconds(5000);
 
 std::string number(double v) {
   return fmt::format("{}", v);
 }
 
 // Shard `ids` of `shards`: K = 1 serves every uav_id (no --shard), as a single service does.
+// True if the service binary has --metrics (service.metrics_listen); an older build, as an
+// A/B run may give with --service, has not.
+bool has_metrics_option(const std::string& binary) {
+  const std::string command = "'" + binary + "' --help 2>/dev/null";
+  FILE* help = popen(command.c_str(), "r");
+  if (help == nullptr) return false;
+  std::string text;
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, help)) text.append(buffer, n);
+  pclose(help);
+  return text.find("--metrics") != std::string::npos;
+}
+
 std::vector<std::string> service_argv(const StressOptions& o, const std::string& binary,
-                                      const UavRange& ids) {
+                                      const UavRange& ids, int metrics_port) {
   std::vector<std::string> a = {binary,
                                 "--domain",
                                 std::to_string(o.domain),
@@ -46,6 +61,7 @@ std::vector<std::string> service_argv(const StressOptions& o, const std::string&
                                 "--summary-period",
                                 "1"};
   if (o.shards > 1) a.insert(a.end(), {"--shard", fmt::format("{}-{}", ids.first, ids.last)});
+  if (metrics_port > 0) a.insert(a.end(), {"--metrics", fmt::format("127.0.0.1:{}", metrics_port)});
   if (o.udp_only) a.emplace_back("--udp-only");
   if (!o.config.empty()) a.insert(a.end(), {"--config", o.config});
   if (!o.qos_file.empty()) a.insert(a.end(), {"--qos-file", o.qos_file});
@@ -145,12 +161,15 @@ int run_coordinator(StressOptions o, const std::string& self_path,
   // The shards: each one's ids, log and process; all started, then each waited for.
   std::vector<ShardRun> shards(o.shards);
   std::vector<std::unique_ptr<ChildProcess>> services;
+  const bool metrics = has_metrics_option(service_bin);
+  if (!metrics) spdlog::warn("{} has no --metrics: its drops are read from its log", service_bin);
   for (std::uint32_t i = 0; i < o.shards; ++i) {
     ShardRun& shard = shards[i];
     shard.ids = shard_range(o, i);
     shard.log = o.shards == 1 ? o.out + "/netsvc.log" : fmt::format("{}/netsvc-{}.log", o.out, i);
+    shard.metrics_port = metrics ? free_loopback_port() : 0;
     services.push_back(std::make_unique<ChildProcess>(
-        service_argv(o, service_bin, shard.ids), shard.log,
+        service_argv(o, service_bin, shard.ids, shard.metrics_port), shard.log,
         std::vector<std::string>{fmt::format("SKYLINK_STRESS_SHARD={}", i)}));
     shard.pid = services.back()->pid();
   }
@@ -203,6 +222,16 @@ int run_coordinator(StressOptions o, const std::string& self_path,
   }
   for (std::uint32_t i = 0; i < o.shards; ++i) {
     shards[i].end = process_usage(shards[i].pid).value_or(ProcessUsage{});
+    if (shards[i].metrics_port == 0) continue;
+    // The service's own count of what happened, before it stops.
+    const std::optional<std::string> text =
+        http_get_loopback(shards[i].metrics_port, "/metrics", kMetricsScrapeTimeout);
+    if (text) {
+      shards[i].metrics = parse_prometheus_text(*text);
+    } else {
+      spdlog::error("{}: no answer on http://127.0.0.1:{}/metrics", service_name(o, i),
+                    shards[i].metrics_port);
+    }
   }
   // SIGTERM to every shard at once, then each gets the grace (from then) before SIGKILL.
   for (auto& service : services) service->signal(SIGTERM);
@@ -234,6 +263,11 @@ int run_coordinator(StressOptions o, const std::string& self_path,
   StressReport report = build_report(o, results, std::move(loops), shards);
   report.domain = o.domain;
   if (missing) report.problems.push_back("an agent process wrote no result");
+  for (std::uint32_t i = 0; i < o.shards; ++i) {
+    if (shards[i].metrics_port > 0 && !shards[i].metrics) {
+      report.problems.push_back(fmt::format("{}: its /metrics did not answer", service_name(o, i)));
+    }
+  }
   for (std::uint32_t i = 0; i < o.shards; ++i) {
     if (shards[i].exit_code != 0) {
       report.problems.push_back(

@@ -177,10 +177,28 @@ StressReport build_report(const StressOptions& o, const std::vector<WorkerResult
   r.loop_ms = percentiles(std::move(loop_ms));
   if (o.clock == "realtime") r.late_ms = percentiles(std::move(late_ms));
   r.shards = shards;
+  r.service_figures.source = "metrics";
   for (const ShardRun& s : shards) {
     add(r.service_idle, s.idle);
     add(r.service_end, s.end);
-    for (const auto& [reason, n] : last_dropped_counts(s.log)) r.service_dropped[reason] += n;
+    if (!s.metrics) {
+      // A service without service.metrics_listen (an older build): its drops from its log.
+      r.service_figures.source = "log";
+      for (const auto& [reason, n] : last_dropped_counts(s.log)) r.service_dropped[reason] += n;
+      continue;
+    }
+    const MetricSeries& m = *s.metrics;
+    for (const auto& [reason, n] : dropped_counts(m)) r.service_dropped[reason] += n;
+    const auto count = [&m](const std::string& key) {
+      return static_cast<std::uint64_t>(std::llround(series_value(m, key)));
+    };
+    ServiceFigures& f = r.service_figures;
+    f.registrations_accepted += count("skylink_registrations_total{outcome=\"accepted\"}");
+    f.missions_done += count("skylink_missions_total{outcome=\"done\"}");
+    f.missions_expired += count("skylink_missions_total{outcome=\"expired\"}");
+    f.kpis_published += count("skylink_kpis_published_total");
+    f.commands_received += count("skylink_commands_total{outcome=\"received\"}");
+    f.commands_accepted += count("skylink_commands_total{outcome=\"accepted\"}");
   }
   r.service_cpu_s = r.service_end.cpu_s - r.service_idle.cpu_s;
   r.service_kib_per_uav =
@@ -255,9 +273,17 @@ std::string format_report(const StressReport& r) {
       "  agents         CPU {:.1f} s ({:.0f} us/segment)  peak RSS {:.1f} MiB per "
       "process\n",
       r.agents_cpu_s, r.agents_cpu_us_per_segment, r.agents_peak_rss_kib / 1024.0);
+  if (r.service_figures.source == "metrics") {
+    const ServiceFigures& f = r.service_figures;
+    t += fmt::format(
+        "  service says   registrations accepted {}  missions done {}  expired {}  KPIs {}  "
+        "commands {} of {} accepted (/metrics)\n",
+        f.registrations_accepted, f.missions_done, f.missions_expired, f.kpis_published,
+        f.commands_accepted, f.commands_received);
+  }
   std::string dropped;
   for (const auto& [reason, n] : r.service_dropped) dropped += fmt::format(" {}={}", reason, n);
-  t += fmt::format("  service drops {}\n", dropped.empty() ? " (no summary line)" : dropped);
+  t += fmt::format("  service drops {}\n", dropped.empty() ? " (none read)" : dropped);
   if (r.problems.empty()) {
     t += "  verdict        PASS\n";
   } else {
@@ -300,7 +326,17 @@ bool write_report_files(const StressReport& r, const std::string& out, bool plot
                   {"cpu_s", r.service_cpu_s},
                   {"cpu_us_per_segment", r.service_cpu_us_per_segment},
                   {"kib_per_uav", r.service_kib_per_uav},
-                  {"dropped", r.service_dropped}};
+                  {"dropped", r.service_dropped},
+                  {"figures_from", r.service_figures.source}};
+  if (r.service_figures.source == "metrics") {
+    const ServiceFigures& f = r.service_figures;
+    j["service"]["metrics"] = {{"registrations_accepted", f.registrations_accepted},
+                               {"missions_done", f.missions_done},
+                               {"missions_expired", f.missions_expired},
+                               {"kpis_published", f.kpis_published},
+                               {"commands_received", f.commands_received},
+                               {"commands_accepted", f.commands_accepted}};
+  }
   j["shards"] = nlohmann::json::array();
   for (const ShardRun& s : r.shards) j["shards"].push_back(to_json(s));
   j["agents"] = {{"cpu_s", r.agents_cpu_s},

@@ -53,6 +53,9 @@ void add_command_line(CLI::App& app, CommandLine& c) {
       ->capture_default_str();
   add_override(app, "--summary-period", c.summary_period_s,
                "service.summary_period_s: summary line period, s; 0 = none (default 5)");
+  add_override(app, "--metrics", c.metrics_listen,
+               "service.metrics_listen: serve Prometheus metrics on ADDRESS:PORT/metrics "
+               "(default: none)");
 }
 
 NetsvcConfig resolve_config(const CommandLine& c) {
@@ -98,6 +101,7 @@ NetsvcConfig resolve_config(const CommandLine& c) {
   if (c.worker_threads) service.worker_threads = *c.worker_threads;
   if (c.max_uavs) service.max_uavs = *c.max_uavs;
   if (c.summary_period_s) service.summary_period_s = *c.summary_period_s;
+  if (c.metrics_listen) service.metrics_listen = *c.metrics_listen;
   const FieldErrors service_errors = validate_service_config(service);
   errors.insert(errors.end(), service_errors.begin(), service_errors.end());
   if (!errors.empty()) throw InputError(std::move(errors));

@@ -13,6 +13,7 @@
 #include "latency_window.hpp"
 #include "registration_desk.hpp"
 #include "segment_flight.hpp"
+#include "service_metrics.hpp"
 #include "skylink/batchPubSubTypes.h"
 #include "skylink/commandPubSubTypes.h"
 #include "skylink/config/load_scenario.hpp"
@@ -265,6 +266,7 @@ struct NetworkService::Impl {
   std::unique_ptr<FleetWriters> writers;
   std::unique_ptr<RegistrationDesk> desk;
   std::unique_ptr<SegmentFlight> flight;
+  std::unique_ptr<ServiceMetrics> metrics;  // service.metrics_listen; reads stats()
 
   TimerThread timer;   // expiry, summary, releases of held KPIs
   KpiClock kpi_clock;  // realtime: the KPIs at their due time
@@ -362,7 +364,14 @@ void NetworkService::configure() {
                                            UavIdOwners(service.uav_id_owners), &s.participants);
     s.flight = std::make_unique<SegmentFlight>(service, s.store, s.hold, s.kpi_clock, s.latency,
                                                s.changes);
+    if (!service.metrics_listen.empty()) {
+      s.metrics = std::make_unique<ServiceMetrics>(
+          service.metrics_listen,
+          MetricsSource{[&s] { return s.stats(); }, service.shard_uav_ids, service.max_uavs});
+      s.flight->set_metrics(s.metrics.get());
+    }
   } catch (...) {
+    s.metrics.reset();
     s.flight.reset();
     s.desk.reset();
     s.outlet.writers = nullptr;
@@ -387,6 +396,10 @@ void NetworkService::configure() {
         "security: off: any participant on domain {} can read and write every Skylink "
         "topic (service.security, docs/dds.md \"Security\")",
         service.domain_id);
+  }
+  if (s.metrics) {
+    const std::string host = service.metrics_listen.substr(0, service.metrics_listen.rfind(':'));
+    log->info("metrics: http://{}:{}/metrics (Prometheus)", host, s.metrics->port());
   }
   log->debug("effective service configuration:\n{}", service_config_to_yaml(service));
   log->debug("effective scenario:\n{}", scenario_to_yaml(s.config.scenario));
@@ -468,6 +481,7 @@ void NetworkService::shutdown() {
   if (s.lifecycle == Lifecycle::active) deactivate();
   // Dependents first: the writers, then the participant (its readers are gone already).
   // The store and the KPI hold stay (empty) until the destructor.
+  s.metrics.reset();
   s.flight.reset();
   s.desk.reset();
   s.outlet.writers = nullptr;
@@ -503,6 +517,10 @@ bool NetworkService::wait_for(const std::function<bool(const ServiceStats&)>& pr
 
 std::optional<UavState> NetworkService::uav_state(std::uint32_t uav_id) const {
   return impl_->store.state_of(uav_id);
+}
+
+int NetworkService::metrics_port() const {
+  return impl_->metrics ? impl_->metrics->port() : 0;
 }
 
 std::string NetworkService::summary_line() const {

@@ -24,7 +24,12 @@ void SegmentFlight::fly(SegmentTicket ticket, SamplerCache& samplers) {
   try {
     Mission& mission = *t.mission;
     LinkSampler& sampler = samplers.get(t.world, mission.plan().altitude_m);
+    const auto started = Clock::now();
     due.flown.segment = mission.fly_segment(t.arm, sampler);
+    if (metrics_ != nullptr) {
+      metrics_->observe_segment_compute_s(
+          std::chrono::duration<double>(Clock::now() - started).count());
+    }
     due.flown.next_feasible_arms = mission.feasible_arms();
     const SegmentResult& segment = due.flown.segment;
     logger(kWorkerLog)
@@ -54,6 +59,7 @@ void SegmentFlight::complete(const SegmentTicket& ticket, FlownSegment flown) {
   // A KPI held for discovery is not a loop of the service: only this path is timed.
   const auto latency = Clock::now() - ticket.received;
   latency_.add(std::chrono::duration<double, std::milli>(latency).count());
+  if (metrics_ != nullptr) metrics_->observe_loop_s(std::chrono::duration<double>(latency).count());
 }
 
 void SegmentFlight::complete_released(std::vector<KpiHold::Held> released) {

@@ -11,6 +11,7 @@
 #include "kpi_hold.hpp"
 #include "latency_window.hpp"
 #include "sampler_cache.hpp"
+#include "service_metrics.hpp"
 #include "skylink/netsvc/service_config.hpp"
 
 namespace skylink::netsvc {
@@ -31,6 +32,9 @@ class SegmentFlight {
 
   // On a worker.
   void fly(SegmentTicket ticket, SamplerCache& samplers);
+  // The histograms of service.metrics_listen; nullptr (the default) = none. Set before the
+  // workers start.
+  void set_metrics(ServiceMetrics* metrics) { metrics_ = metrics; }
   // The flown segment's end: held for discovery, or completed and its KPI published.
   void complete(const SegmentTicket& ticket, FlownSegment flown);
 
@@ -52,6 +56,7 @@ class SegmentFlight {
   KpiHold& hold_;
   KpiClock& kpi_clock_;
   LatencyWindow& latency_;
+  ServiceMetrics* metrics_ = nullptr;
   ChangeNotifier& changes_;
 };
 

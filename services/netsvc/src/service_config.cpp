@@ -31,6 +31,7 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "worker_threads",
                                      "max_uavs",
                                      "summary_period_s",
+                                     "metrics_listen",
                                      "max_path_vertices",
                                      "max_segment_samples",
                                      "altitudes_m",
@@ -38,6 +39,15 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "max_live_path_vertices",
                                      "uav_id_owners",
                                      "security"};
+
+// "host:port" with a non-empty host and a port of 0..65535.
+bool is_listen_address(const std::string& text) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) return false;
+  const std::string port = text.substr(colon + 1);
+  if (port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) return false;
+  return std::stoi(port) <= 65535;
+}
 
 std::string field(const std::string& key) {
   return std::string(kSection) + "." + key;
@@ -214,6 +224,12 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     read_integer(node, key, 1, kMaxUavs, c.max_uavs, errors);
   } else if (key == "summary_period_s") {
     read_scalar(node, key, "a number of seconds", c.summary_period_s, errors);
+  } else if (key == "metrics_listen") {
+    if (node.IsNull()) {
+      c.metrics_listen.clear();
+    } else {
+      read_scalar(node, key, "ADDRESS:PORT, or \"\" for none", c.metrics_listen, errors);
+    }
   } else if (key == "max_path_vertices") {
     read_integer(node, key, kMinPathVertices, kMaxPathVertices, c.max_path_vertices, errors);
   } else if (key == "max_segment_samples") {
@@ -282,6 +298,11 @@ FieldErrors validate_service_config(const ServiceConfig& c) {
         {field("max_uavs"), std::to_string(c.max_uavs), fmt::format("[1, {}]", kMaxUavs)});
   }
   check_range("summary_period_s", c.summary_period_s, 0.0, kMaxDuration_s, false, errors);
+  if (!c.metrics_listen.empty() && !is_listen_address(c.metrics_listen)) {
+    errors.push_back({field("metrics_listen"), c.metrics_listen,
+                      "ADDRESS:PORT with a port of 0..65535 (0 = any free one), e.g. "
+                      "127.0.0.1:9464, or \"\" for none"});
+  }
   if (c.max_path_vertices < kMinPathVertices || c.max_path_vertices > kMaxPathVertices) {
     errors.push_back({field("max_path_vertices"), std::to_string(c.max_path_vertices),
                       fmt::format("[{}, {}]", kMinPathVertices, kMaxPathVertices)});
@@ -407,6 +428,7 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::Key << "worker_threads" << YAML::Value << c.worker_threads;
   out << YAML::Key << "max_uavs" << YAML::Value << c.max_uavs;
   out << YAML::Key << "summary_period_s" << YAML::Value << fmt::format("{}", c.summary_period_s);
+  out << YAML::Key << "metrics_listen" << YAML::Value << YAML::DoubleQuoted << c.metrics_listen;
   out << YAML::Key << "max_path_vertices" << YAML::Value << c.max_path_vertices;
   out << YAML::Key << "max_segment_samples" << YAML::Value << c.max_segment_samples;
   out << YAML::Key << "altitudes_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -66,6 +66,10 @@ std::string format_summary(const ServiceStats& now, const ServiceStats& previous
                   rate(now.commands_received, previous.commands_received));
   line += fmt::format(" loop_p50_ms={:.3f} loop_p99_ms={:.3f} loops={}", latency.p50_ms,
                       latency.p99_ms, latency.count);
+  std::uint64_t rejected = 0;
+  for (std::size_t code = 1; code < kReasonCodes; ++code) rejected += now.rejections[code];
+  line +=
+      fmt::format(" registrations accepted={} rejected={}", now.registrations_accepted, rejected);
   line +=
       fmt::format(" batches in={} out={}", now.command_batches_received, now.kpi_batches_published);
   line += " dropped";

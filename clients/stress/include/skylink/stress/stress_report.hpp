@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "skylink/stress/loop_log.hpp"
+#include "skylink/stress/metrics_scrape.hpp"
 #include "skylink/stress/process_usage.hpp"
 #include "skylink/stress/stress_options.hpp"
 #include "skylink/stress/worker_result.hpp"
@@ -35,6 +37,19 @@ struct ShardRun {
   int exit_code = 0;
   ProcessUsage idle, end;
   std::string log;
+  int metrics_port = 0;                 // its service.metrics_listen on loopback; 0 = none
+  std::optional<MetricSeries> metrics;  // scraped when the agents ended
+};
+
+// The service's own figures, from /metrics (summed over the shards).
+struct ServiceFigures {
+  std::string source;  // "metrics", or "log" for a service without /metrics (drops only)
+  std::uint64_t registrations_accepted = 0;
+  std::uint64_t missions_done = 0;
+  std::uint64_t missions_expired = 0;
+  std::uint64_t kpis_published = 0;
+  std::uint64_t commands_received = 0;
+  std::uint64_t commands_accepted = 0;
 };
 
 struct StressReport {
@@ -55,7 +70,8 @@ struct StressReport {
   double agents_cpu_s = 0.0;
   double agents_peak_rss_kib = 0.0;  // the largest agent process
   double service_cpu_us_per_segment = 0.0, agents_cpu_us_per_segment = 0.0;
-  std::map<std::string, std::uint64_t> service_dropped;  // last summary lines, summed
+  std::map<std::string, std::uint64_t> service_dropped;  // from /metrics (or the log), summed
+  ServiceFigures service_figures;
   std::vector<TimelineRow> timeline;
   std::vector<std::string> problems;  // empty = pass
 };
@@ -67,7 +83,8 @@ StressReport build_report(const StressOptions& options, const std::vector<Worker
                           std::vector<LoopRecord> loops, const ProcessUsage& service_idle,
                           const ProcessUsage& service_end, const std::string& service_log);
 
-// "dropped unknown=0 done=3 ..." of the last "summary:" line of the service's log.
+// "dropped unknown=0 done=3 ..." of the last "summary:" line of the service's log: the drops
+// of a service that has no /metrics (an older build in an A/B run).
 std::map<std::string, std::uint64_t> last_dropped_counts(const std::string& service_log);
 
 std::string format_report(const StressReport& report);

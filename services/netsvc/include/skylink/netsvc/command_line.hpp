@@ -30,6 +30,7 @@ struct CommandLine {
   std::optional<int> worker_threads;
   std::optional<int> max_uavs;
   std::optional<double> summary_period_s;
+  std::optional<std::string> metrics_listen;
   std::optional<std::string> security_dir;   // --security-dir: a scripts/make-pki.sh folder
   std::string security_identity = "netsvc";  // --security-identity: whose files in it
 };

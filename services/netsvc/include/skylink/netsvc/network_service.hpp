@@ -66,6 +66,10 @@ class NetworkService {
   // The summary line over the period since the last periodic summary (format_summary).
   std::string summary_line() const;
 
+  // The port of service.metrics_listen (the one chosen for port 0); 0 without metrics or
+  // before configure().
+  int metrics_port() const;
+
   // The participant's GUID (its prefix is in every sample the service writes). Configured only.
   dds::WriterGuid participant_guid() const;
 

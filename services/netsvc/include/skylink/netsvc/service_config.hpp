@@ -44,6 +44,8 @@ struct ServiceConfig {
   int worker_threads = 0;            // segment workers; 0 = one per core
   int max_uavs = 10'000;             // live UAVs (registered or flying) at most
   double summary_period_s = 5.0;     // periodic summary line; 0 = none
+  // Prometheus endpoint, ADDRESS:PORT (GET /metrics; port 0 = any free one); "" = none.
+  std::string metrics_listen;
   // Bounds on one registration (registration_check.hpp): the trajectory's vertices (its
   // memory for the whole flight) and the link samples of one segment (one command's compute).
   std::uint32_t max_path_vertices = kDefaultMaxPathVertices;

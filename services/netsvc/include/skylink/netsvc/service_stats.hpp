@@ -89,12 +89,14 @@ struct LatencySummary {
 // The periodic one-line summary:
 //   "uavs registered=.. flying=.. done=.. failed=.. expired=.. (since start: done=..
 //    expired=.. failed=..) kpi/s=.. cmd/s=.. loop_p50_ms=.. loop_p99_ms=.. loops=..
-//    batches in=.. out=.. dropped unknown=.. done=.. wrong_segment=.. bad_speed=..
+//    registrations accepted=.. rejected=.. batches in=.. out=.. dropped unknown=.. done=..
+//    wrong_segment=.. bad_speed=..
 //    wrong_writer=.. shutting_down=.. batch_duplicate=.. batch_bound=.. wrong_batch=.."
 // UAVs by state are those the service holds now (finished ones until their linger ends).
 // Rates and latencies are over the period (`period_s`, deltas `previous` -> `now`); drop
-// counts and batch sample counts (in: SpeedCommandBatch taken, out: LinkKpiBatch written)
-// are totals since start.
+// counts, registrations (accepted: new missions; rejected: statuses with accepted = false,
+// expiries included, as skylink_rejections_total) and batch sample counts (in:
+// SpeedCommandBatch taken, out: LinkKpiBatch written) are totals since start.
 std::string format_summary(const ServiceStats& now, const ServiceStats& previous, double period_s,
                            const LatencySummary& latency);
 
