@@ -6,6 +6,8 @@
 #                                           [--discovery IP:PORT] [--udp-only] [-- netsvc args]
 #   skylink-launch.sh [--dry-run] agents    --uavs 1-500 [--discovery IP:PORT] [--udp-only]
 #                                           -- --out DIR [agent args]
+#   skylink-launch.sh health [--metrics HOST:PORT]
+#   shard also takes [--metrics HOST:PORT] (its Prometheus endpoint, service.metrics_listen)
 #   shard and agents also take [--security-dir DIR [--security-identity NAME]]
 #
 # The launcher execs the program (same pid), so SIGTERM and SIGINT from systemd, a container
@@ -19,6 +21,7 @@
 #   --uavs SKYLINK_UAVS                      --discovery SKYLINK_DISCOVERY
 #   --udp-only SKYLINK_UDP_ONLY (true/1)     extra args SKYLINK_NETSVC_ARGS, SKYLINK_AGENT_ARGS
 #                                            (split at whitespace, before the ones after --)
+#   --metrics SKYLINK_METRICS
 #   --security-dir SKYLINK_SECURITY_DIR      --security-identity SKYLINK_SECURITY_IDENTITY
 #                                            (default netsvc for a shard, agents-fleet for agents)
 #
@@ -44,6 +47,11 @@ roles:
   agents     --uavs IDS [--discovery IP:PORT] [--udp-only] -- --out DIR [agent args]
              one skylink-agent process hosting the UAVs IDS (e.g. 1-500), writing their
              results to DIR (required: after --, or in SKYLINK_AGENT_ARGS)
+  health     [--metrics HOST:PORT]
+             a container's health check: exit 0 when the service's /metrics at HOST:PORT
+             answers with its series; without a metrics address, when PID 1 runs
+
+  --metrics HOST:PORT   shard: serve Prometheus metrics there (service.metrics_listen)
 
   --discovery IP:PORT   sets ROS_DISCOVERY_SERVER (several servers: "ip1:p1;ip2:p2")
   --udp-only            UDPv4 only, no shared memory (hosts that share no /dev/shm)
@@ -148,7 +156,7 @@ if [[ ${1:-} == --dry-run ]]; then
   dry_run=1
   shift
 fi
-(($# >= 1)) || die_usage "no role given; roles: discovery, shard, agents"
+(($# >= 1)) || die_usage "no role given; roles: discovery, shard, agents, health"
 role=$1
 shift
 case "$role" in
@@ -156,8 +164,8 @@ case "$role" in
   usage
   exit 0
   ;;
-discovery | shard | agents) ;;
-*) die_usage "unknown role '$role'; roles: discovery, shard, agents" ;;
+discovery | shard | agents | health) ;;
+*) die_usage "unknown role '$role'; roles: discovery, shard, agents, health" ;;
 esac
 
 ip=${SKYLINK_DISCOVERY_IP:-0.0.0.0}
@@ -168,6 +176,7 @@ uavs=${SKYLINK_UAVS:-}
 discovery=${SKYLINK_DISCOVERY:-}
 security_dir=${SKYLINK_SECURITY_DIR:-}
 security_identity=${SKYLINK_SECURITY_IDENTITY:-}
+metrics=${SKYLINK_METRICS:-}
 udp_only=0
 is_true "${SKYLINK_UDP_ONLY:-}" && udp_only=1
 extra=()
@@ -182,6 +191,7 @@ while (($# > 0)); do
   agents:--uavs) need_value "$1" $# && uavs=$2 && shift ;;
   shard:--discovery | agents:--discovery) need_value "$1" $# && discovery=$2 && shift ;;
   shard:--udp-only | agents:--udp-only) udp_only=1 ;;
+  shard:--metrics | health:--metrics) need_value "$1" $# && metrics=$2 && shift ;;
   shard:--security-dir | agents:--security-dir) need_value "$1" $# && security_dir=$2 && shift ;;
   shard:--security-identity | agents:--security-identity)
     need_value "$1" $# && security_identity=$2 && shift
@@ -245,6 +255,7 @@ shard)
   [[ -n $service_config ]] && args+=(--service-config "$service_config")
   [[ -n $shard ]] && args+=(--shard "$shard")
   ((udp_only)) && args+=(--udp-only)
+  [[ -n $metrics ]] && args+=(--metrics "$metrics")
   args+=("${security_args[@]}" "${env_args[@]}" "${extra[@]}")
   if [[ -z $shard ]]; then
     # Only a file: it must name the shard's ids, else this instance would serve every
@@ -280,5 +291,27 @@ agents)
       "(or --out DIR in SKYLINK_AGENT_ARGS)"
   program=$(find_program SKYLINK_AGENT_BIN skylink-agent clients/agent/skylink-agent)
   run "$program" "${args[@]}"
+  ;;
+health)
+  if [[ -z $metrics ]]; then
+    kill -0 1 2>/dev/null || { echo "$me: health: PID 1 is gone" >&2; exit 1; }
+    exit 0
+  fi
+  [[ $metrics =~ ^(.+):([0-9]{1,5})$ ]] ||
+    die_usage "--metrics: got '$metrics', allowed HOST:PORT"
+  host=${BASH_REMATCH[1]} metrics_port=${BASH_REMATCH[2]}
+  [[ $host == 0.0.0.0 ]] && host=127.0.0.1
+  # No curl in the image: bash's /dev/tcp, one HTTP/1.0 GET, 5 s at most. The inner script
+  # takes host and port as its $0 and $1.
+  # shellcheck disable=SC2016
+  if ! answer=$(timeout 5 bash -c 'exec 3<>"/dev/tcp/$0/$1" && printf "GET /metrics HTTP/1.0\r\n\r\n" >&3 && cat <&3' \
+    "$host" "$metrics_port" 2>&1); then
+    echo "$me: health: no answer from http://$host:$metrics_port/metrics" >&2
+    exit 1
+  fi
+  grep -q '^skylink_uavs{' <<<"$answer" || {
+    echo "$me: health: http://$host:$metrics_port/metrics answered without the service's series" >&2
+    exit 1
+  }
   ;;
 esac

@@ -2,9 +2,10 @@
 // UAV's mission segment by segment with core at the commanded speeds, and publishes one
 // LinkKpi per segment (docs/dds.md, "Service"). SIGINT / SIGTERM stop it cleanly (exit 0); a
 // second signal during the stop ends it at once (exit 128 + signal).
-#include <fmt/core.h>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <condition_variable>
 #include <csignal>
 #include <exception>
@@ -16,6 +17,7 @@
 #include "skylink/netsvc/command_line.hpp"
 #include "skylink/netsvc/loggers.hpp"
 #include "skylink/netsvc/network_service.hpp"
+#include "skylink/netsvc/systemd_notifier.hpp"
 
 namespace {
 
@@ -33,9 +35,10 @@ class StopRequest {
     }
     changed_.notify_all();
   }
-  int wait() {
+  // The signal, or 0 if none came within `timeout`.
+  int wait_for(std::chrono::milliseconds timeout) {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [this] { return signal_ != 0; });
+    changed_.wait_for(lock, timeout, [this] { return signal_ != 0; });
     return signal_;
   }
 
@@ -44,6 +47,17 @@ class StopRequest {
   std::condition_variable changed_;
   int signal_ = 0;
 };
+
+// systemd's STATUS= line: what `systemctl status` shows.
+std::string status_text(const skylink::netsvc::NetworkService& service) {
+  using skylink::netsvc::UavState;
+  const skylink::netsvc::ServiceStats s = service.stats();
+  return fmt::format(
+      "serving: {} UAVs flying, {} registered; {} done, {} expired since start; "
+      "{} KPIs published",
+      s.in(UavState::flying), s.in(UavState::registered), s.missions_done, s.missions_expired,
+      s.kpis_published);
+}
 
 }  // namespace
 
@@ -95,8 +109,16 @@ int main(int argc, char** argv) {
     service.configure();
     service.activate();
     log->info("ready: domain={} (SIGINT or SIGTERM to stop)", config.service.domain_id);
-    const int signal_number = stop_request.wait();
+    netsvc::SystemdNotifier systemd;
+    systemd.ready(status_text(service));
+    // While it serves, systemd hears what it does, and its watchdog a ping from this thread.
+    const auto period = systemd.ping_period(std::chrono::seconds(5));
+    int signal_number = 0;
+    while ((signal_number = stop_request.wait_for(period)) == 0) {
+      systemd.status(status_text(service));
+    }
     log->info("signal={}: stopping", signal_number == SIGINT ? "SIGINT" : "SIGTERM");
+    systemd.stopping("stopping: finishing the segments in flight, disposing every instance");
     service.deactivate();
     service.shutdown();
   } catch (const InputError& e) {

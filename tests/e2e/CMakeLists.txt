@@ -24,6 +24,12 @@ skylink_add_e2e_test(netsvc_signals netsvc_signals.sh)
 # Batched delivery (docs/dds.md): per-UAV, batched and mixed fleets fly bit-identical missions.
 skylink_add_e2e_test(batch_delivery batch_delivery.sh)
 
+# systemd's notification protocol, against skylink-notify-listen (notify_listen.cpp,
+# test-only, libc only) standing in for systemd.
+add_executable(skylink-notify-listen notify_listen.cpp)
+target_link_libraries(skylink-notify-listen PRIVATE skylink_warnings)
+skylink_add_e2e_test(netsvc_systemd netsvc_systemd.sh $<TARGET_FILE:skylink-notify-listen>)
+
 # A hostile DDS peer (hostile_peer.cpp), built from the IDL and the public Fast DDS API only,
 # not from skylink_dds: what an attacker on another stack has. Test-only, never installed.
 add_executable(skylink-hostile-peer hostile_peer.cpp)
