@@ -10,6 +10,7 @@ configure_file(src/embedded_qos_xml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_
 add_library(skylink_dds STATIC
   src/dds_logger.cpp
   src/domain_id.cpp
+  src/kpi_sample_filter.cpp
   src/kpi_translation.cpp
   src/participant.cpp
   src/qos_profiles.cpp

@@ -7,6 +7,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <stdexcept>
 
+#include "skylink/dds/kpi_sample_filter.hpp"
 #include "skylink/dds/topic_traits.hpp"
 
 namespace skylink::dds {
@@ -158,6 +159,26 @@ fdds::IContentFilterFactory::ReturnCode_t UavIdFilterFactory::create_content_fil
     return ReturnCode::RETCODE_BAD_PARAMETER;
   }
   // On an update of the parameters only, Fast DDS passes no expression: the parameters tell.
+  std::vector<std::string_view> params;
+  for (fdds::LoanableCollection::size_type i = 0; i < filter_parameters.length(); ++i) {
+    if (filter_parameters[i] == nullptr) return ReturnCode::RETCODE_BAD_PARAMETER;
+    params.emplace_back(filter_parameters[i]);
+  }
+  const bool sample_expression = filter_expression != nullptr &&
+                                 std::strcmp(filter_expression, kKpiSampleFilterExpression) == 0;
+  const bool sample_update = filter_expression == nullptr &&
+                             std::any_of(params.begin(), params.end(), [](std::string_view p) {
+                               return p.rfind(kKpiSampleParameterPrefix, 0) == 0;
+                             });
+  if (sample_expression || sample_update) {
+    std::optional<KpiSample> sample = parse_kpi_sample_parameters(params);
+    if (!sample || std::strcmp(type_name, type_name_of<msg::LinkKpi>().c_str()) != 0) {
+      return ReturnCode::RETCODE_BAD_PARAMETER;  // the previous instance, if any, stays
+    }
+    delete static_cast<SkylinkContentFilter*>(filter_instance);
+    filter_instance = new KpiSampleFilter(std::move(*sample));
+    return ReturnCode::RETCODE_OK;
+  }
   const bool with_registrant_expression =
       filter_expression != nullptr &&
       std::strcmp(filter_expression, kUavIdAndRegistrantFilterExpression) == 0;
@@ -190,9 +211,9 @@ fdds::IContentFilterFactory::ReturnCode_t UavIdFilterFactory::create_content_fil
     return ReturnCode::RETCODE_BAD_PARAMETER;
   }
   if (with_registrant_expression && !registrant) return ReturnCode::RETCODE_BAD_PARAMETER;
-  // Ours (the factory made it), and an update replaces it. IContentFilter has no virtual
-  // destructor: delete through the derived type.
-  delete static_cast<UavIdFilter*>(filter_instance);
+  // Ours (the factory made it), and an update replaces it: deleted through the base that has
+  // the virtual destructor.
+  delete static_cast<SkylinkContentFilter*>(filter_instance);
   filter_instance = new UavIdFilter(std::move(ranges), registrant);
   return ReturnCode::RETCODE_OK;
 }
@@ -202,7 +223,7 @@ fdds::IContentFilterFactory::ReturnCode_t UavIdFilterFactory::delete_content_fil
   if (filter_class_name == nullptr || std::strcmp(filter_class_name, kUavIdFilterClass) != 0) {
     return ReturnCode::RETCODE_BAD_PARAMETER;
   }
-  delete static_cast<UavIdFilter*>(filter_instance);
+  delete static_cast<SkylinkContentFilter*>(filter_instance);
   return ReturnCode::RETCODE_OK;
 }
 

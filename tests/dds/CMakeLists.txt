@@ -37,3 +37,4 @@ skylink_add_test(dds_translation_test registration_translation_test.cpp
                  LIBS skylink_dds_test_support)
 skylink_add_test(dds_kpi_translation_test kpi_translation_test.cpp LIBS skylink_dds)
 skylink_add_test(dds_status_translation_test status_translation_test.cpp LIBS skylink_dds)
+skylink_add_test(dds_kpi_sample_filter_test kpi_sample_filter_test.cpp LIBS skylink_dds_test_support)

@@ -65,10 +65,21 @@ std::optional<std::uint32_t> serialized_uav_id(const unsigned char* data, std::u
 std::optional<RegistrantOctets> serialized_registrant(const unsigned char* data,
                                                       std::uint32_t length);
 
+// The filters the class makes (UavIdFilter here, KpiSampleFilter in kpi_sample_filter.hpp):
+// IContentFilter has no virtual destructor, this base gives them one, so that the factory
+// deletes whichever it made.
+class SkylinkContentFilter : public eprosima::fastdds::dds::IContentFilter {
+ public:
+  SkylinkContentFilter() = default;
+  SkylinkContentFilter(const SkylinkContentFilter&) = default;
+  SkylinkContentFilter& operator=(const SkylinkContentFilter&) = default;
+  virtual ~SkylinkContentFilter() = default;
+};
+
 // The filter: true if the sample's uav_id is in one of the ranges (and, with a registrant, its
 // registration_writer is that one). A sample whose fields cannot be read passes (the reader
 // then decides), so the filter never hides a sample by mistake.
-class UavIdFilter final : public eprosima::fastdds::dds::IContentFilter {
+class UavIdFilter final : public SkylinkContentFilter {
  public:
   explicit UavIdFilter(std::vector<UavIdRange> ranges,
                        std::optional<RegistrantOctets> registrant = std::nullopt)
@@ -84,7 +95,8 @@ class UavIdFilter final : public eprosima::fastdds::dds::IContentFilter {
   std::optional<RegistrantOctets> registrant_;
 };
 
-// Creates UavIdFilters for the Skylink types; refuses other types and other expressions.
+// Creates UavIdFilters for the Skylink types, and KpiSampleFilters on LinkKpi with
+// kKpiSampleFilterExpression; refuses other types and other expressions.
 class UavIdFilterFactory final : public eprosima::fastdds::dds::IContentFilterFactory {
  public:
   ReturnCode_t create_content_filter(
