@@ -22,3 +22,11 @@ if(TARGET skylink_dds AND TARGET skylink_tid_cache)
     skylink_dds skylink_idl skylink_client_common skylink_tid_cache CLI11::CLI11
     nlohmann_json::nlohmann_json Threads::Threads skylink_warnings)
 endif()
+
+# skylink_monitor_viewers: viewers polling skylink-monitor's page API, for the monitor's
+# figures (scripts/monitor-load.sh).
+if(TARGET skylink_stress)
+  add_executable(skylink_monitor_viewers monitor_viewers.cpp)
+  target_link_libraries(skylink_monitor_viewers PRIVATE
+    skylink_stress CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads skylink_warnings)
+endif()

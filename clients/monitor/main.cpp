@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
                    "A flying UAV whose latest segment's rho_D is at least this shows as "
                    "disconnected, [0, 1]")
       ->capture_default_str();
+  top_cmd->add_option("--kpi-budget", top.kpi_budget_per_s,
+                      "KPIs per second the monitor asks for at most; above it the service sends one per-UAV "
+      "KPI in N (and every done one), N adapted; 0 = every KPI")
+      ->capture_default_str();
 
   ServeArgs serve;
   CLI::App* serve_cmd = app.add_subcommand("serve", "The live fleet map in a web browser");

@@ -113,9 +113,9 @@ TEST(TopTable, ShowsTheFleetLineAndAtMostTheRowsAskedFor) {
   StateCounts counts{};
   counts[static_cast<std::size_t>(UavState::connected)] = 3;
   const std::vector<UavView> uavs{uav(2, 5.0, 1.0, 3), uav(3, -4.0, 9.0, 1), uav(4, 0.0, 4.0, 7)};
-  const std::string table = render_top(uavs, counts, {123.4, 120.0}, TopSort::uav, 2);
+  const std::string table = render_top(uavs, counts, {123.4, 8}, TopSort::uav, 2);
   EXPECT_NE(table.find("UAVs 3: accepted 0 connected 3 disconnected 0"), std::string::npos);
-  EXPECT_NE(table.find("KPIs 123/s, commands 120/s"), std::string::npos);
+  EXPECT_NE(table.find("KPIs 123/s, sample 1 in 8"), std::string::npos);
   EXPECT_EQ(row_ids(table), (std::vector<std::uint32_t>{2, 3}));
   EXPECT_NE(table.find("(1 more)"), std::string::npos);
   EXPECT_NE(table.find("5/40"), std::string::npos);  // segment_index 4 is the fifth of 40

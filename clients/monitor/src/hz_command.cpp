@@ -31,7 +31,11 @@ FieldErrors check(const HzArgs& args) {
 
 int run_hz(const MonitorArgs& common, const HzArgs& args, StopFlag& stop) {
   return guarded([&] {
-    MonitorSession session(common, check(args), FleetViewConfig{});
+    // Exact rates: every KPI and command (each agent sends its commands to the monitor too).
+    FleetSubscriberConfig every_sample;
+    every_sample.commands = true;
+    every_sample.kpi_budget_per_s = 0.0;
+    MonitorSession session(common, check(args), FleetViewConfig{}, true, every_sample);
     using Clock = RateMeter::Clock;
     const auto window =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(args.window_s));

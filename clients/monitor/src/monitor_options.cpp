@@ -1,6 +1,19 @@
 #include "skylink/monitor/monitor_options.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "skylink/monitor/commands.hpp"
+
 namespace skylink::monitor {
+
+void check_kpi_budget(double kpi_budget_per_s, FieldErrors& errors) {
+  if (!(std::isfinite(kpi_budget_per_s) && kpi_budget_per_s >= 0.0 && kpi_budget_per_s <= 1e6)) {
+    errors.push_back({"--kpi-budget", fmt::format("{}", kpi_budget_per_s),
+                      "[0, 1000000] KPIs/s (0 = every KPI)"});
+  }
+}
 
 void add_monitor_options(CLI::App& app, MonitorArgs& args) {
   app.add_option("--domain", args.domain, "DDS domain id of the fleet")->capture_default_str();

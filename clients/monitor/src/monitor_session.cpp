@@ -5,7 +5,8 @@
 namespace skylink::monitor {
 
 MonitorSession::MonitorSession(const MonitorArgs& args, FieldErrors errors,
-                               const FleetViewConfig& view, bool subscribe)
+                               const FleetViewConfig& view, bool subscribe,
+                               const FleetSubscriberConfig& subscriber)
     : census_(std::make_unique<EndpointCensus>(args.partition)), view_(view) {
   std::string security_line;
   dds::ParticipantConfig config = participant_config(args, errors, security_line);
@@ -15,7 +16,9 @@ MonitorSession::MonitorSession(const MonitorArgs& args, FieldErrors errors,
   config.on_endpoint = [census](const dds::EndpointEvent& event) { census->on_endpoint(event); };
   participant_ = std::make_unique<dds::Participant>(config);
   census_->set_own_prefix(participant_->domain_participant().guid().guidPrefix);
-  if (subscribe) subscriber_ = std::make_unique<FleetSubscriber>(*participant_, view_);
+  if (subscribe) {
+    subscriber_ = std::make_unique<FleetSubscriber>(*participant_, view_, subscriber);
+  }
 }
 
 int guarded(const std::function<int()>& command) {

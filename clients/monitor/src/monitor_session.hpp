@@ -18,11 +18,12 @@ class MonitorSession {
  public:
   // Throws InputError with `errors` and the common options' problems, if any.
   MonitorSession(const MonitorArgs& args, FieldErrors errors, const FleetViewConfig& view,
-                 bool subscribe = true);
+                 bool subscribe = true, const FleetSubscriberConfig& subscriber = {});
 
   dds::Participant& participant() { return *participant_; }
   FleetView& view() { return view_; }
   const EndpointCensus& census() const { return *census_; }
+  FleetSubscriber& subscriber() { return *subscriber_; }  // when subscribed
 
  private:
   std::unique_ptr<EndpointCensus> census_;  // outlives participant_ (its discovery callback)

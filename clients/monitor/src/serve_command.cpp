@@ -15,7 +15,6 @@
 #include "skylink/monitor/commands.hpp"
 #include "skylink/monitor/coverage_layer.hpp"
 #include "skylink/monitor/http_server.hpp"
-#include "skylink/monitor/rate_meter.hpp"
 #include "skylink/monitor/web_api.hpp"
 #include "skylink/monitor/web_assets.hpp"
 
@@ -31,6 +30,7 @@ FieldErrors check(const ServeArgs& args) {
   if (args.threads < 1 || args.threads > 256) {
     errors.push_back({"--http-threads", std::to_string(args.threads), "1..256"});
   }
+  check_kpi_budget(args.kpi_budget_per_s, errors);
   return errors;
 }
 
@@ -67,8 +67,10 @@ int run_serve(const MonitorArgs& common, const ServeArgs& args, StopFlag& stop) 
                    args.map_step_m,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    MonitorSession session(common, std::move(errors), FleetViewConfig{});
-    WebApi api(session.view());
+    FleetSubscriberConfig subscriber_config;
+    subscriber_config.kpi_budget_per_s = args.kpi_budget_per_s;
+    MonitorSession session(common, std::move(errors), FleetViewConfig{}, true, subscriber_config);
+    WebApi api(session.view(), [&session](std::uint32_t id) { session.subscriber().follow(id); });
     HttpServerConfig http;
     http.listen = args.http;
     http.threads = args.threads;
@@ -78,14 +80,11 @@ int run_serve(const MonitorArgs& common, const ServeArgs& args, StopFlag& stop) 
     spdlog::info("serve: http://{}:{}/ ({} viewer threads; Ctrl-C stops)", host, server.port(),
                  args.threads);
 
-    using Clock = RateMeter::Clock;
-    RateMeter kpis(std::chrono::seconds(5)), commands(std::chrono::seconds(5));
+    FleetSubscriber& subscriber = session.subscriber();
     for (;;) {
-      const FleetCounters c = session.view().counters();
-      kpis.add(Clock::now(), c.kpis);
-      commands.add(Clock::now(), c.commands);
-      api.set_rates({kpis.per_second(), commands.per_second()});
-      if (stop.wait_for(std::chrono::milliseconds(500))) return kExitSignalBase + stop.signal();
+      if (stop.wait_for(std::chrono::seconds(1))) return kExitSignalBase + stop.signal();
+      subscriber.adapt_sample();
+      api.set_rates({subscriber.estimated_kpis_per_s(), subscriber.sample_modulus()});
     }
   });
 }

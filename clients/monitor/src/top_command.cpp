@@ -9,7 +9,6 @@
 
 #include "monitor_session.hpp"
 #include "skylink/monitor/commands.hpp"
-#include "skylink/monitor/rate_meter.hpp"
 #include "skylink/monitor/top_table.hpp"
 
 namespace skylink::monitor {
@@ -32,6 +31,7 @@ FieldErrors check(const TopArgs& args) {
     errors.push_back(
         {"--disconnected-rho-d", fmt::format("{}", args.disconnected_rho_d), "[0, 1]"});
   }
+  check_kpi_budget(args.kpi_budget_per_s, errors);
   return errors;
 }
 
@@ -42,28 +42,24 @@ int run_top(const MonitorArgs& common, const TopArgs& args, StopFlag& stop) {
     FleetViewConfig config;
     config.disconnected_rho_d = args.disconnected_rho_d;
     config.history_segments = 0;  // the table shows the latest segment only
-    MonitorSession session(common, check(args), config);
+    FleetSubscriberConfig sampling;
+    sampling.kpi_budget_per_s = args.kpi_budget_per_s;
+    MonitorSession session(common, check(args), config, true, sampling);
     const TopSort sort = *parse_top_sort(args.sort);
-    using Clock = RateMeter::Clock;
+    using Clock = std::chrono::steady_clock;
     const double period_s = args.once ? args.wait_s : args.period_s;
     const auto period =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
-    RateMeter kpis(std::chrono::seconds(5)), commands(std::chrono::seconds(5));
     const bool terminal = !args.once && isatty(STDOUT_FILENO) == 1;
-    const auto read = [&] {
-      const FleetCounters c = session.view().counters();
-      kpis.add(Clock::now(), c.kpis);
-      commands.add(Clock::now(), c.commands);
-    };
-    read();
+    FleetSubscriber& subscriber = session.subscriber();
     Clock::time_point next = Clock::now();
     for (;;) {
       next += period;
       if (stop.wait_for(next - Clock::now())) return kExitSignalBase + stop.signal();
-      read();
-      const std::string table =
-          render_top(session.view().uavs(), session.view().state_counts(),
-                     {kpis.per_second(), commands.per_second()}, sort, args.rows);
+      subscriber.adapt_sample();
+      const std::string table = render_top(
+          session.view().uavs(), session.view().state_counts(),
+          {subscriber.estimated_kpis_per_s(), subscriber.sample_modulus()}, sort, args.rows);
       // Home and clear, then the table: refreshed in place.
       if (terminal) std::cout << "\x1b[H\x1b[2J";
       std::cout << table << (terminal ? "" : "\n") << std::flush;

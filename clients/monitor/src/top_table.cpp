@@ -49,8 +49,7 @@ std::string render_top(std::vector<UavView> uavs, const StateCounts& counts,
   for (const UavState state : kAllUavStates) {
     out += fmt::format(" {} {}", state_name(state), counts[static_cast<std::size_t>(state)]);
   }
-  out +=
-      fmt::format(" | KPIs {:.0f}/s, commands {:.0f}/s\n", rates.kpis_per_s, rates.commands_per_s);
+  out += fmt::format(" | KPIs {:.0f}/s, sample 1 in {}\n", rates.kpis_per_s, rates.sample_modulus);
   out += fmt::format("{:>6} {:<12} {:>9} {:>5} {:>8} {:>11} {:>6} {:>8} {:>5} {:>9} {:>8} {:>8}\n",
                      "uav", "state", "segment", "cell", "SINR dB", "rate kbit/s", "rho_D", "T_D s",
                      "HOs", "speed m/s", "x m", "y m");

@@ -20,11 +20,11 @@ std::optional<T> parse_unsigned(const std::string& text) {
 }
 
 HttpResponse bad_request(const std::string& what) {
-  return {400, "application/json", nlohmann::json{{"error", what}}.dump()};
+  return {400, "application/json", nlohmann::ordered_json{{"error", what}}.dump()};
 }
 
-nlohmann::json state_names() {
-  nlohmann::json names = nlohmann::json::array();
+nlohmann::ordered_json state_names() {
+  nlohmann::ordered_json names = nlohmann::ordered_json::array();
   for (const UavState s : kAllUavStates) names.push_back(std::string(state_name(s)));
   return names;
 }
@@ -52,32 +52,32 @@ HttpResponse WebApi::fleet(const HttpRequest& request) const {
     const std::lock_guard lock(rates_mutex_);
     rates = rates_;
   }
-  nlohmann::json by_state;
+  nlohmann::ordered_json by_state;
   std::size_t uavs = 0;
   for (const UavState s : kAllUavStates) {
     by_state[std::string(state_name(s))] = counts[static_cast<std::size_t>(s)];
     uavs += counts[static_cast<std::size_t>(s)];
   }
   // Dots as arrays, [uav_id, state index, x_m, y_m] (metres, rounded), or [uav_id, state index]
-  // before the first KPI: 10,000 UAVs in about 250 kB.
-  nlohmann::json dots = nlohmann::json::array();
+  // before the first KPI: 10,000 UAVs in about 190 kB. The revision comes first, so that a
+  // client can read it without parsing the dots.
+  nlohmann::ordered_json dots = nlohmann::ordered_json::array();
   for (const UavDot& d : delta.dots) {
-    nlohmann::json dot = {d.uav_id, static_cast<int>(d.state)};
+    nlohmann::ordered_json dot = {d.uav_id, static_cast<int>(d.state)};
     if (d.positioned) {
       dot.push_back(std::lround(d.x_m));
       dot.push_back(std::lround(d.y_m));
     }
     dots.push_back(std::move(dot));
   }
-  const nlohmann::json out{
+  const nlohmann::ordered_json out{
       {"revision", delta.revision},
       {"full", delta.full},
       {"states", state_names()},
       {"uavs", uavs},
       {"counts", by_state},
-      {"rates", {{"kpis_per_s", rates.kpis_per_s}, {"commands_per_s", rates.commands_per_s}}},
+      {"rates", {{"kpis_per_s", rates.kpis_per_s}, {"sample_modulus", rates.sample_modulus}}},
       {"kpis", counters.kpis},
-      {"commands", counters.commands},
       {"removed", delta.removed},
       {"dots", dots}};
   return {200, "application/json", out.dump()};
@@ -90,12 +90,16 @@ HttpResponse WebApi::uav(const HttpRequest& request) const {
   const std::optional<UavView> found = view_.uav(*id);
   if (!found) {
     return {404, "application/json",
-            nlohmann::json{{"error", "uav " + id_text + " is not known to the monitor"}}.dump()};
+            nlohmann::ordered_json{{"error", "uav " + id_text + " is not known to the monitor"}}
+                .dump()};
   }
+  if (on_follow_) on_follow_(*id);
   const UavView& u = *found;
-  nlohmann::json segment = nlohmann::json::array(), sinr = nlohmann::json::array(),
-                 rate = nlohmann::json::array(), speed = nlohmann::json::array(),
-                 handovers = nlohmann::json::array();
+  nlohmann::ordered_json segment = nlohmann::ordered_json::array(),
+                         sinr = nlohmann::ordered_json::array(),
+                         rate = nlohmann::ordered_json::array(),
+                         speed = nlohmann::ordered_json::array(),
+                         handovers = nlohmann::ordered_json::array();
   for (const SegmentPoint& p : u.history) {
     segment.push_back(p.segment_index);
     sinr.push_back(p.mean_sinr_dB);
@@ -103,7 +107,7 @@ HttpResponse WebApi::uav(const HttpRequest& request) const {
     speed.push_back(p.mean_speed_mps);
     handovers.push_back(p.ho_count_total);
   }
-  const nlohmann::json out{
+  const nlohmann::ordered_json out{
       {"uav_id", u.uav_id},
       {"state", std::string(state_name(u.state))},
       {"reason_code", u.reason_code},
@@ -113,9 +117,10 @@ HttpResponse WebApi::uav(const HttpRequest& request) const {
       {"kpis_missed", u.kpis_missed},
       {"disconnected_s", u.disconnected_s},
       {"commanded_speed_mps", std::isnan(u.commanded_speed_mps)
-                                  ? nlohmann::json()
-                                  : nlohmann::json(u.commanded_speed_mps)},
-      {"latest", u.latest ? nlohmann::json(kpi_to_json(*u.latest)) : nlohmann::json()},
+                                  ? nlohmann::ordered_json()
+                                  : nlohmann::ordered_json(u.commanded_speed_mps)},
+      {"latest",
+       u.latest ? nlohmann::ordered_json(kpi_to_json(*u.latest)) : nlohmann::ordered_json()},
       {"history",
        {{"segment_index", segment},
         {"mean_sinr_dB", sinr},

@@ -143,7 +143,7 @@ function applyFleet(f) {
   $('uav-count').textContent = dots.size;
   for (const s of STATES) $('count-' + s).textContent = f.counts[s];
   $('rate-kpis').textContent = f.rates.kpis_per_s.toFixed(0);
-  $('rate-commands').textContent = f.rates.commands_per_s.toFixed(0);
+  $('kpi-sample').textContent = '1 in ' + f.rates.sample_modulus;
   const now = performance.now();
   updates.push(now);
   updates = updates.filter((t) => now - t <= 5000);

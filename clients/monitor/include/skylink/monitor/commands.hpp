@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "skylink/common/field_error.hpp"
 #include "skylink/monitor/monitor_options.hpp"
 #include "skylink/monitor/stop_flag.hpp"
 
@@ -37,6 +38,7 @@ struct TopArgs {
   bool once = false;                // print once after wait_s, plain, and exit
   double wait_s = 2.0;              // [s] with --once
   double disconnected_rho_d = 0.5;  // FleetViewConfig::disconnected_rho_d
+  double kpi_budget_per_s = 500.0;  // FleetSubscriberConfig::kpi_budget_per_s
 };
 
 struct ServeArgs {
@@ -45,7 +47,11 @@ struct ServeArgs {
   std::string config;                   // scenario YAML for the coverage map; "" = the paper's
   std::optional<double> altitude_m;     // [m] of the coverage map (default: uav.altitude_m)
   double map_step_m = 25.0;             // [m] grid step of the coverage map
+  double kpi_budget_per_s = 500.0;      // FleetSubscriberConfig::kpi_budget_per_s
 };
+
+// --kpi-budget: [0, 1e6] KPIs/s.
+void check_kpi_budget(double kpi_budget_per_s, FieldErrors& errors);
 
 int run_list(const MonitorArgs& common, const ListArgs& args, StopFlag& stop);
 int run_echo(const MonitorArgs& common, const EchoArgs& args, StopFlag& stop);

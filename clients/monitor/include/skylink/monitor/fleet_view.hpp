@@ -53,7 +53,7 @@ struct UavView {
   std::uint32_t segments = 0;          // of the accepted mission; 0 if not known
   std::optional<msg::LinkKpi> latest;  // the latest KPI heard
   std::uint32_t kpis_heard = 0;        // KPIs of this mission heard
-  std::uint32_t kpis_missed = 0;       // segment indices skipped (a best-effort reader's loss)
+  std::uint32_t kpis_missed = 0;       // segments not heard: outside the sample, or lost
   double disconnected_s = 0.0;         // [s] sum of rho_D * duration_s over the KPIs heard
   double commanded_speed_mps = std::numeric_limits<double>::quiet_NaN();  // latest command
   std::vector<SegmentPoint> history;  // oldest first, at most history_segments

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,8 +25,8 @@ std::optional<TopSort> parse_top_sort(std::string_view text);
 inline constexpr const char* kTopSortChoices = "sinr, disconnected, handovers or uav";
 
 struct FleetRates {
-  double kpis_per_s = 0.0;
-  double commands_per_s = 0.0;
+  double kpis_per_s = 0.0;           // [1/s] the fleet's, estimated from the monitor's sample
+  std::uint32_t sample_modulus = 1;  // the monitor hears one per-UAV KPI in this many
 };
 
 // Sorts `uavs` (ties by uav_id) and renders the table with at most `rows` UAV rows.

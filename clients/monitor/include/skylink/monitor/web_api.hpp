@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -15,7 +16,10 @@ namespace skylink::monitor {
 
 class WebApi {
  public:
-  explicit WebApi(const FleetView& view) : view_(view) {}
+  // `on_follow(uav_id)`: a viewer asked for this UAV's detail (the subscriber then follows
+  // it: every KPI of it, not only the sample). Empty = nothing.
+  explicit WebApi(const FleetView& view, std::function<void(std::uint32_t)> on_follow = {})
+      : view_(view), on_follow_(std::move(on_follow)) {}
 
   void set_rates(const FleetRates& rates);
 
@@ -28,6 +32,7 @@ class WebApi {
 
  private:
   const FleetView& view_;
+  std::function<void(std::uint32_t)> on_follow_;
   mutable std::mutex rates_mutex_;
   FleetRates rates_;
 };
