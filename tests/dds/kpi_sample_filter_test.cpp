@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "skylink/dds/topic_traits.hpp"
+#include "support/filter_parameters.hpp"
 #include "support/sample_factory.hpp"
 #include "support/test_participant.hpp"
 #include "support/test_reader.hpp"
@@ -104,14 +105,9 @@ TEST(KpiSampleFactory, MakesTheFilterOnLinkKpiOnlyAndTakesUpdates) {
   eprosima::fastdds::dds::IContentFilter* instance = nullptr;
   const auto create = [&](const std::string& type, const char* expression,
                           std::vector<std::string> parameters) {
-    using Size = eprosima::fastdds::dds::LoanableCollection::size_type;
-    eprosima::fastdds::dds::LoanableSequence<const char*> seq;
-    seq.length(static_cast<Size>(parameters.size()));
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
-      seq[static_cast<Size>(i)] = parameters[i].c_str();
-    }
-    return factory.create_content_filter(kUavIdFilterClass, type.c_str(), nullptr, expression, seq,
-                                         instance) == ReturnCode_t::RETCODE_OK;
+    const testing::FilterParameters seq(std::move(parameters));
+    return factory.create_content_filter(kUavIdFilterClass, type.c_str(), nullptr, expression,
+                                         seq.seq(), instance) == ReturnCode_t::RETCODE_OK;
   };
   EXPECT_FALSE(create(status_type, kKpiSampleFilterExpression, {"sample=2"}));
   EXPECT_FALSE(create(kpi_type, kKpiSampleFilterExpression, {"1-5"}));

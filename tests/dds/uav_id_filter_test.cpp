@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "skylink/dds/topic_traits.hpp"
+#include "support/filter_parameters.hpp"
 #include "support/sample_factory.hpp"
 
 namespace skylink::dds {
@@ -139,15 +140,10 @@ TEST(RegistrantFilter, TheFactoryTakesItOnlyForStatusesWithItsExpression) {
   const std::string registrant = registrant_filter_parameter(some_registrant(3));
   const auto create = [&](const std::string& type, const char* expression,
                           std::vector<std::string> parameters) {
-    using Size = eprosima::fastdds::dds::LoanableCollection::size_type;
-    eprosima::fastdds::dds::LoanableSequence<const char*> seq;
-    seq.length(static_cast<Size>(parameters.size()));
-    for (std::size_t i = 0; i < parameters.size(); ++i) {
-      seq[static_cast<Size>(i)] = parameters[i].c_str();
-    }
+    const testing::FilterParameters seq(std::move(parameters));
     eprosima::fastdds::dds::IContentFilter* instance = nullptr;
     const auto code = factory.create_content_filter(kUavIdFilterClass, type.c_str(), nullptr,
-                                                    expression, seq, instance);
+                                                    expression, seq.seq(), instance);
     const bool ok = code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
     std::optional<RegistrantOctets> made;
     if (ok) made = static_cast<UavIdFilter*>(instance)->registrant();
