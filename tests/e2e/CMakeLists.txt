@@ -90,6 +90,10 @@ endforeach()
 if(TARGET skylink-monitor)
   skylink_add_e2e_test(monitor monitor.sh $<TARGET_FILE:skylink-monitor>)
 endif()
+# The monitor identity of a secured fleet reads it all; an unsecured monitor hears nothing.
+if(TARGET skylink-monitor)
+  skylink_add_e2e_test(security_monitor security_monitor.sh $<TARGET_FILE:skylink-monitor>)
+endif()
 # The live web page in a real browser (headless Chromium): what it shows equals what the
 # service published, and bad or greedy viewers do not touch the fleet.
 if(TARGET skylink-monitor)
