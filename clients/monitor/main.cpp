@@ -16,6 +16,14 @@
 #include "skylink/monitor/commands.hpp"
 #include "skylink/monitor/top_table.hpp"
 
+namespace {
+
+constexpr const char* kKpiBudgetHelp =
+    "KPIs per second the monitor asks for at most; above it the service sends one per-UAV KPI "
+    "in N (and every done one), N adapted; 0 = every KPI";
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace skylink::monitor;
   StopFlag stop;
@@ -66,10 +74,7 @@ int main(int argc, char** argv) {
                    "A flying UAV whose latest segment's rho_D is at least this shows as "
                    "disconnected, [0, 1]")
       ->capture_default_str();
-  top_cmd->add_option("--kpi-budget", top.kpi_budget_per_s,
-                      "KPIs per second the monitor asks for at most; above it the service sends one per-UAV "
-      "KPI in N (and every done one), N adapted; 0 = every KPI")
-      ->capture_default_str();
+  top_cmd->add_option("--kpi-budget", top.kpi_budget_per_s, kKpiBudgetHelp)->capture_default_str();
 
   ServeArgs serve;
   CLI::App* serve_cmd = app.add_subcommand("serve", "The live fleet map in a web browser");
@@ -83,6 +88,8 @@ int main(int argc, char** argv) {
                         "Altitude of the coverage map, (22.5, 300] m (default: uav.altitude_m)");
   serve_cmd
       ->add_option("--map-step-m", serve.map_step_m, "Grid step of the coverage map, [5, 500] m")
+      ->capture_default_str();
+  serve_cmd->add_option("--kpi-budget", serve.kpi_budget_per_s, kKpiBudgetHelp)
       ->capture_default_str();
 
   try {
