@@ -186,14 +186,12 @@ TEST(FleetView, ChangedSinceReturnsOnlyWhatChanged) {
   EXPECT_GT(later, revision);
 }
 
-TEST(FleetView, CommandsSetTheSpeedOfKnownUavsOnly) {
+TEST(FleetView, CommandsAreCountedAndMakeNoUavKnown) {
   FleetView view;
-  view.on_kpi(kpi(1, 0), kService);
-  view.on_command(1, 1, 12.5);
-  view.on_command(99, 1, 3.0);
-  EXPECT_DOUBLE_EQ(view.uav(1)->commanded_speed_mps, 12.5);
-  EXPECT_FALSE(view.uav(99).has_value());
-  EXPECT_EQ(view.counters().commands, 2U);
+  view.count_commands(1);
+  view.count_commands(256);  // a batch
+  EXPECT_EQ(view.counters().commands, 257U);
+  EXPECT_TRUE(view.uavs().empty());
 }
 
 }  // namespace

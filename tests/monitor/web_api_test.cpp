@@ -65,7 +65,6 @@ TEST(WebApi, OneUavsDetailCarriesItsLatestKpiAndHistory) {
   view.on_status(status(7, kOwner, true), true, kService);
   view.on_kpi(kpi(7, 0), kService);
   view.on_kpi(kpi(7, 1), kService);
-  view.on_command(7, 2, 14.0);
   std::vector<std::uint32_t> followed;
   WebApi api(view, [&followed](std::uint32_t id) { followed.push_back(id); });
   const HttpResponse r = api.uav({"/api/uav", "id=7"});
@@ -76,7 +75,7 @@ TEST(WebApi, OneUavsDetailCarriesItsLatestKpiAndHistory) {
   EXPECT_EQ(u["segments"], 40);
   EXPECT_EQ(u["latest"]["segment_index"], 1);
   EXPECT_EQ(u["latest"]["mean_sinr_dB"].get<double>(), kpi(7, 1).mean_sinr_dB());
-  EXPECT_EQ(u["commanded_speed_mps"], 14.0);
+  EXPECT_FALSE(u.contains("commanded_speed_mps"));  // the monitor reads no commands
   EXPECT_EQ(u["history"]["segment_index"], nlohmann::json({0, 1}));
 }
 

@@ -205,10 +205,8 @@ void FleetSubscriber::take_kpi_batches(fdds::DataReader& reader) {
 
 void FleetSubscriber::take_commands(fdds::DataReader& reader) {
   dds::take_all<msg::SpeedCommand>(
-      reader, [&](const msg::SpeedCommand& command, const fdds::SampleInfo& info) {
-        if (info.valid_data) {
-          view_.on_command(command.uav_id(), command.segment_index(), command.speed_mps());
-        }
+      reader, [&](const msg::SpeedCommand&, const fdds::SampleInfo& info) {
+        if (info.valid_data) view_.count_commands(1);
       });
 }
 
@@ -217,9 +215,7 @@ void FleetSubscriber::take_command_batches(fdds::DataReader& reader) {
       reader, [&](const msg::SpeedCommandBatch& batch, const fdds::SampleInfo& info) {
         if (!info.valid_data) return;
         view_.on_command_batch();
-        for (const msg::SpeedCommand& c : batch.commands()) {
-          view_.on_command(c.uav_id(), c.segment_index(), c.speed_mps());
-        }
+        view_.count_commands(batch.commands().size());
       });
 }
 

@@ -6,6 +6,10 @@
 
 namespace skylink::monitor {
 
+double mean_speed_mps(const msg::LinkKpi& kpi) {
+  return kpi.duration_s() > 0.0 ? kpi.distance_m() / kpi.duration_s() : 0.0;
+}
+
 FleetView::FleetView(FleetViewConfig config) : config_(config) {}
 
 FleetView::Uav* FleetView::find_or_add(std::uint32_t uav_id) {
@@ -128,8 +132,7 @@ void FleetView::on_kpi(const msg::LinkKpi& kpi, const dds::WriterGuid& writer) {
   point.mean_sinr_dB = static_cast<float>(kpi.mean_sinr_dB());
   point.mean_rate_bps = static_cast<float>(kpi.mean_rate_bps());
   point.rho_d = static_cast<float>(kpi.rho_d());
-  point.mean_speed_mps =
-      kpi.duration_s() > 0.0 ? static_cast<float>(kpi.distance_m() / kpi.duration_s()) : 0.0F;
+  point.mean_speed_mps = static_cast<float>(mean_speed_mps(kpi));
   point.ho_count_total = kpi.ho_count_total();
   if (config_.history_segments > 0) {
     if (view.history.size() >= config_.history_segments) view.history.erase(view.history.begin());
@@ -138,14 +141,9 @@ void FleetView::on_kpi(const msg::LinkKpi& kpi, const dds::WriterGuid& writer) {
   touch(*uav);
 }
 
-void FleetView::on_command(std::uint32_t uav_id, std::uint32_t segment_index, double speed_mps) {
-  (void)segment_index;
+void FleetView::count_commands(std::size_t n) {
   const std::lock_guard lock(mutex_);
-  ++counters_.commands;
-  const auto it = uavs_.find(uav_id);  // a command alone does not make a UAV known
-  if (it == uavs_.end()) return;
-  it->second.view.commanded_speed_mps = speed_mps;
-  touch(it->second);
+  counters_.commands += n;
 }
 
 void FleetView::forget(std::uint32_t uav_id) {

@@ -69,7 +69,7 @@ std::string render_top(std::vector<UavView> uavs, const StateCounts& counts,
         or_dash(k, fmt::format("{:.1f}", kpi.mean_rate_bps() / 1e3)),
         or_dash(k, fmt::format("{:.2f}", kpi.rho_d())), u.disconnected_s,
         or_dash(k, std::to_string(kpi.ho_count_total())),
-        or_dash(!std::isnan(u.commanded_speed_mps), fmt::format("{:.1f}", u.commanded_speed_mps)),
+        or_dash(k, fmt::format("{:.1f}", mean_speed_mps(kpi))),
         or_dash(k, fmt::format("{:.0f}", kpi.x_m())), or_dash(k, fmt::format("{:.0f}", kpi.y_m())));
   }
   if (shown < uavs.size()) out += fmt::format("({} more)\n", uavs.size() - shown);

@@ -116,9 +116,6 @@ HttpResponse WebApi::uav(const HttpRequest& request) const {
       {"kpis_heard", u.kpis_heard},
       {"kpis_missed", u.kpis_missed},
       {"disconnected_s", u.disconnected_s},
-      {"commanded_speed_mps", std::isnan(u.commanded_speed_mps)
-                                  ? nlohmann::ordered_json()
-                                  : nlohmann::ordered_json(u.commanded_speed_mps)},
       {"latest",
        u.latest ? nlohmann::ordered_json(kpi_to_json(*u.latest)) : nlohmann::ordered_json()},
       {"history",

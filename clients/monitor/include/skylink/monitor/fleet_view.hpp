@@ -1,5 +1,5 @@
 // The monitor's picture of the fleet, built only from what the service publishes on the
-// Skylink topics: each UAV's state, latest KPI, commanded speed and recent segments, plus
+// Skylink topics: each UAV's state, latest KPI and recent segments, plus
 // fleet-wide counters. No DDS entity in here: the subscriber (fleet_subscriber.hpp) feeds it
 // samples, the commands (list, top, serve) read copies. Thread-safe: one mutex, held only to
 // copy a few fields in or out.
@@ -55,10 +55,13 @@ struct UavView {
   std::uint32_t kpis_heard = 0;        // KPIs of this mission heard
   std::uint32_t kpis_missed = 0;       // segments not heard: outside the sample, or lost
   double disconnected_s = 0.0;         // [s] sum of rho_D * duration_s over the KPIs heard
-  double commanded_speed_mps = std::numeric_limits<double>::quiet_NaN();  // latest command
-  std::vector<SegmentPoint> history;  // oldest first, at most history_segments
-  std::uint64_t revision = 0;         // the view's revision of this UAV's last change
+  std::vector<SegmentPoint> history;   // oldest first, at most history_segments
+  std::uint64_t revision = 0;          // the view's revision of this UAV's last change
 };
+
+// [m/s] A KPI's mean ground speed over its segment (distance_m / duration_s); 0 for a segment
+// of no duration.
+double mean_speed_mps(const msg::LinkKpi& kpi);
 
 struct FleetCounters {
   std::uint64_t kpis = 0;             // LinkKpi samples and batch entries heard
@@ -102,7 +105,8 @@ class FleetView {
   // Only the UAV's service speaks for it, as for an agent (docs/dds.md, "Threat model"): a KPI
   // from another participant is counted (foreign_kpis) and not shown.
   void on_kpi(const msg::LinkKpi& kpi, const dds::WriterGuid& writer);
-  void on_command(std::uint32_t uav_id, std::uint32_t segment_index, double speed_mps);
+  // `n` SpeedCommands (or batch entries) heard: counted only (hz), they change no UAV.
+  void count_commands(std::size_t n);
   void on_kpi_batch() { count_batch(counters_.kpi_batches); }
   void on_command_batch() { count_batch(counters_.command_batches); }
 
