@@ -172,18 +172,17 @@ TEST(FleetView, HistoryKeepsTheLatestSegments) {
   EXPECT_EQ(u.history.back().segment_index, 9U);
 }
 
-TEST(FleetView, ChangedSinceReturnsOnlyWhatChanged) {
+TEST(FleetView, ADeltaHoldsOnlyWhatChanged) {
   FleetView view;
   view.on_kpi(kpi(1, 0), kService);
   view.on_kpi(kpi(2, 0), kService);
-  std::uint64_t revision = 0;
-  EXPECT_EQ(view.changed_since(0, revision).size(), 2U);
+  const FleetDelta first = view.delta_since(0);
+  EXPECT_EQ(first.dots.size(), 2U);
   view.on_kpi(kpi(2, 1), kService);
-  std::uint64_t later = 0;
-  const std::vector<UavView> changed = view.changed_since(revision, later);
-  ASSERT_EQ(changed.size(), 1U);
-  EXPECT_EQ(changed[0].uav_id, 2U);
-  EXPECT_GT(later, revision);
+  const FleetDelta next = view.delta_since(first.revision);
+  ASSERT_EQ(next.dots.size(), 1U);
+  EXPECT_EQ(next.dots[0].uav_id, 2U);
+  EXPECT_GT(next.revision, first.revision);
 }
 
 TEST(FleetView, CommandsAreCountedAndMakeNoUavKnown) {

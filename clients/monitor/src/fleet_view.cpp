@@ -168,18 +168,11 @@ std::optional<UavView> FleetView::uav(std::uint32_t uav_id) const {
 }
 
 std::vector<UavView> FleetView::uavs() const {
-  std::uint64_t now = 0;
-  return changed_since(0, now);
-}
-
-std::vector<UavView> FleetView::changed_since(std::uint64_t revision, std::uint64_t& now) const {
   std::vector<UavView> out;
   {
     const std::lock_guard lock(mutex_);
-    now = revision_;
-    for (const auto& [id, uav] : uavs_) {
-      if (uav.view.revision > revision) out.push_back(uav.view);
-    }
+    out.reserve(uavs_.size());
+    for (const auto& [id, uav] : uavs_) out.push_back(uav.view);
   }
   std::sort(out.begin(), out.end(),
             [](const UavView& a, const UavView& b) { return a.uav_id < b.uav_id; });

@@ -112,9 +112,8 @@ class FleetView {
 
   std::optional<UavView> uav(std::uint32_t uav_id) const;
   std::vector<UavView> uavs() const;  // ascending uav_id
-  // The UAVs changed after `revision` (ascending uav_id), and the view's revision now.
-  std::vector<UavView> changed_since(std::uint64_t revision, std::uint64_t& now) const;
-  // The same for the map: dots, not whole views (no history copied).
+  // The UAVs changed after `revision`, as the map draws them: dots, not whole views (no
+  // history copied).
   FleetDelta delta_since(std::uint64_t revision) const;
   StateCounts state_counts() const;
   FleetCounters counters() const;
