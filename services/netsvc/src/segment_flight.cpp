@@ -24,7 +24,8 @@ void SegmentFlight::fly(SegmentTicket ticket, SamplerCache& samplers) {
   try {
     Mission& mission = *t.mission;
     LinkSampler& sampler = samplers.get(t.world, mission.plan().altitude_m);
-    const auto started = Clock::now();
+    // Timed only for service.metrics_listen: no clock reads on the hot path without it.
+    const Clock::time_point started = metrics_ != nullptr ? Clock::now() : Clock::time_point{};
     due.flown.segment = mission.fly_segment(t.arm, sampler);
     if (metrics_ != nullptr) {
       metrics_->observe_segment_compute_s(
