@@ -186,6 +186,8 @@ class Participant::DiscoveryListener final : public fdds::DomainParticipantListe
     event.type_name = data.typeName().to_string();
     event.partitions = data.m_qos.m_partition.names();
     event.writer = writer;
+    const auto& user_data = data.m_qos.m_userData.data_vec();
+    event.user_data.assign(user_data.begin(), user_data.end());
     return event;
   }
 

@@ -35,6 +35,14 @@ service:
   # realtime: the LinkKpi is published duration_s * time_scale seconds (wall clock) after the
   #           command arrived. Flag: --clock.
   clock: lockstep
+  # primary: answers registrations and publishes KPIs from the start.
+  # standby: joins the same domain and shard, follows every registration and command and
+  #          flies the same missions without writing anything; when no other service speaks
+  #          for the shard any more (the primary's participant lease, 5 s in
+  #          skylink_qos.xml, ran out), it takes every flight over where it is. A primary
+  #          restarted while the standby speaks stays unheard until the standby is gone.
+  #          Flag: --standby. docs/dds.md "Hot standby".
+  role: primary
 
   # realtime only: wall seconds per simulated second; 1 = real time, 0.1 = ten times faster.
   # Allowed (0, 1e6]. Flag: --time-scale.

@@ -24,6 +24,7 @@ add_library(skylink_netsvc STATIC
   src/registration_desk.cpp
   src/sampler_cache.cpp
   src/segment_flight.cpp
+  src/shard_speakers.cpp
   src/service_config.cpp
   src/service_metrics.cpp
   src/service_stats.cpp

@@ -192,6 +192,7 @@ void FakeService::on_command(fdds::DataReader& reader) {
     if (!info.valid_data) continue;
     std::optional<msg::LinkKpi> kpi;
     std::optional<msg::RegistrationStatus> expired, accepted_again;
+    bool fly = false;  // the command's segment is flown (after a restart's replay)
     {
       const std::lock_guard lock(mutex_);
       ++commands_;
@@ -212,10 +213,16 @@ void FakeService::on_command(fdds::DataReader& reader) {
       } else if (const auto restart = rules_.restart_at.find(command.uav_id());
                  restart != rules_.restart_at.end() && restart->second == command.segment_index()) {
         rules_.restart_at.erase(restart);
-        it->second.mission = std::make_unique<Mission>(world_.make_mission(it->second.plan));
-        it->second.sampler = world_.make_exact_sampler();
-        accepted_again = it->second.accepted;
+        Uav& uav = it->second;
+        uav.mission = std::make_unique<Mission>(world_.make_mission(uav.plan));
+        uav.sampler = world_.make_exact_sampler();
+        accepted_again = uav.accepted;
+        for (const std::size_t arm : uav.arms) uav.mission->fly_segment(arm, *uav.sampler);
+        fly = true;
       } else {
+        fly = true;
+      }
+      if (fly) {
         Mission& mission = *it->second.mission;
         const auto& speeds = mission.plan().speeds_mps;
         std::size_t arm = speeds.size();
@@ -227,13 +234,13 @@ void FakeService::on_command(fdds::DataReader& reader) {
           ++rejected_;
         } else {
           const SegmentResult r = mission.fly_segment(arm, *it->second.sampler);
+          it->second.arms.push_back(arm);
           kpi = make_link_kpi(command.uav_id(), r, mission);
           ++kpis_;
         }
       }
     }
     cv_.notify_all();
-    if (kpi) kpi_writer_->write(&*kpi, fdds::HANDLE_NIL);
     if (accepted_again) {
       msg::LinkKpi key;
       key.uav_id(command.uav_id());
@@ -241,6 +248,7 @@ void FakeService::on_command(fdds::DataReader& reader) {
       status_writer_->dispose(&*accepted_again, fdds::HANDLE_NIL);
       status_writer_->write(&*accepted_again, fdds::HANDLE_NIL);
     }
+    if (kpi) kpi_writer_->write(&*kpi, fdds::HANDLE_NIL);
     if (expired) {
       // Protocol step 6: EXPIRED, then the UAV's KPI and status instances are disposed.
       status_writer_->write(&*expired, fdds::HANDLE_NIL);

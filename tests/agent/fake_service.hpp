@@ -28,8 +28,10 @@ struct FakeServiceRules {
   std::map<std::uint32_t, std::uint32_t> expire_at;  // uav -> segment: EXPIRED on its command
   std::set<std::uint32_t> silent;                    // accepted; commands never answered
   // uav -> segment: on its command the service "restarts" for that UAV: it disposes the UAV's
-  // status and KPI instances (no EXPIRED), then accepts the registration again with a fresh
-  // mission, as a restarted service does with a TRANSIENT_LOCAL registration. Once per UAV.
+  // status and KPI instances (no EXPIRED), accepts the registration again with a fresh
+  // mission and flies the commands so far again, writing the KPI of that segment only, as a
+  // restarted service does with a TRANSIENT_LOCAL registration and command history. Once per
+  // UAV.
   std::map<std::uint32_t, std::uint32_t> restart_at;
 };
 
@@ -67,6 +69,7 @@ class FakeService {
     eprosima::fastrtps::rtps::GUID_t owner;
     bool ended = false;  // expired
     msg::RegistrationStatus accepted;
+    std::vector<std::size_t> arms;  // flown so far (a restart flies them again)
   };
   struct Listener;
 

@@ -136,7 +136,7 @@ TEST(FleetAgent, ExpiredStatusEndsTheUav) {
   EXPECT_EQ(expired.run.segments.size(), 2U);  // segments 0 and 1 flown
 }
 
-TEST(FleetAgent, AServiceThatLetsTheUavGoAndTakesItAgainRestartsTheMission) {
+TEST(FleetAgent, AServiceThatLetsTheUavGoAndTakesItAgainResumesTheMission) {
   const Scenario scenario = small_scenario();
   FakeServiceRules rules;
   rules.restart_at = {{2, 3}};  // UAV 2: instances disposed at segment 3, then accepted again
@@ -148,11 +148,13 @@ TEST(FleetAgent, AServiceThatLetsTheUavGoAndTakesItAgainRestartsTheMission) {
   const FleetOutcome outcome = fleet.run();
 
   EXPECT_EQ(outcome.done, parse_uav_ids("1-2"));
-  // The second flight starts from segment 0 with a fresh policy: the offline mission again.
+  // The flight goes on where it was (the service flew its commands again): one flight, the
+  // offline mission, and no command written twice.
   const auto results = fleet.results();
   expect_equals_core(result_of(results, 2), scenario, "ucb");
   expect_equals_core(result_of(results, 1), scenario, "ucb");
-  EXPECT_EQ(fleet.counters().commands, 6U + 4U + 6U);  // UAV 1, then UAV 2's two flights
+  EXPECT_EQ(result_of(results, 2).resumes, 1U);
+  EXPECT_EQ(fleet.counters().commands, 6U + 6U);
   EXPECT_EQ(service.commands_rejected(), 0U);
 }
 

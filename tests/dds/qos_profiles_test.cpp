@@ -49,8 +49,8 @@ const ExpectedQos kExpected[] = {
      fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::KEEP_ALL_HISTORY_QOS,
-     fdds::SYNCHRONOUS_PUBLISH_MODE,
+    {TopicId::speed_command, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 200, 8,
+     fdds::KEEP_ALL_HISTORY_QOS, fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
 };
@@ -176,10 +176,8 @@ TEST(QosOverridesTest, ShardReadersStayUnboundedUnderTheFleetSize) {
     EXPECT_EQ(r.resource_limits().max_instances, 0);
     EXPECT_EQ(r.resource_limits().max_samples, 0);
     EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
-    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 8 : 4);
-    EXPECT_EQ(r.durability().kind, id == TopicId::speed_command
-                                       ? fdds::VOLATILE_DURABILITY_QOS
-                                       : fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 256 : 4);
+    EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
     EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   }
   // The readers of the agents' side are still sized for the fleet; the service's plain

@@ -27,7 +27,7 @@ skylink_add_test(netsvc_internals_test internals_test.cpp LIBS skylink_netsvc)
 target_include_directories(netsvc_internals_test PRIVATE ${PROJECT_SOURCE_DIR}/services/netsvc/src)
 # The fleet's parts against fakes (fleet_fakes.hpp): no DDS, no sleeps (the test support library
 # only for its small scenario).
-foreach(part admission command_batch expiry_queue fleet_store kpi_hold)
+foreach(part admission command_batch expiry_queue fleet_store fleet_store_resume kpi_hold)
   skylink_add_test(netsvc_${part}_test ${part}_test.cpp LIBS skylink_netsvc_test_support)
   target_include_directories(netsvc_${part}_test
     PRIVATE ${PROJECT_SOURCE_DIR}/services/netsvc/src ${CMAKE_CURRENT_SOURCE_DIR})

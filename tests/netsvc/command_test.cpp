@@ -32,15 +32,13 @@ TEST(NetsvcCommand, BadCommandsAreDroppedAndCounted) {
   ASSERT_TRUE(agent.wait_accepted(1));
 
   agent.send_command(999, 0, 5.0);                                     // unknown
-  agent.send_command(1, 3, 5.0);                                       // wrong segment
   agent.send_command(1, 0, 8.0);                                       // infeasible
   agent.send_command(1, 0, 5.5);                                       // not in the set
   agent.send_command(1, 0, std::numeric_limits<double>::quiet_NaN());  // not a speed
   agent.send_command(1, 0, 7.0 + 1e-6);  // 1e-6 off a speed: more than 1e-9, not clamped
   ASSERT_TRUE(service->wait_for(
       [](const ServiceStats& s) {
-        return s.dropped(DropReason::unknown) == 1 && s.dropped(DropReason::wrong_segment) == 1 &&
-               s.dropped(DropReason::bad_speed) == 4;
+        return s.dropped(DropReason::unknown) == 1 && s.dropped(DropReason::bad_speed) == 4;
       },
       kWait))
       << service->summary_line();
@@ -52,6 +50,7 @@ TEST(NetsvcCommand, BadCommandsAreDroppedAndCounted) {
   ASSERT_EQ(first.size(), 1u);
   EXPECT_EQ(first[0].segment_index(), 0u);
   agent.send_command(1, 0, 7.0);  // segment 0 again, after its KPI
+  agent.send_command(1, 3, 5.0);  // a segment after the next one
   ASSERT_TRUE(service->wait_for(
       [](const ServiceStats& s) { return s.dropped(DropReason::wrong_segment) == 2; }, kWait));
   const auto rest = fly_by_hand(agent, r, 1);

@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include "fleet_fakes.hpp"
+#include "fleet_store_fixture.hpp"
 #include "skylink/dds/kpi_translation.hpp"
 #include "skylink/statusPubSubTypes.h"
 
@@ -20,74 +20,6 @@ namespace skylink::netsvc::testing {
 namespace {
 
 using namespace std::chrono_literals;
-
-class FleetStoreTest : public ::testing::Test {
- protected:
-  FleetStoreTest() {
-    StoreLimits limits;
-    limits.max_uavs = 4;
-    limits.command_deadline = 10s;
-    limits.linger = 5s;
-    store.set_limits(limits);
-  }
-
-  RegistrationRequest request(std::uint32_t id, const dds::WriterGuid& writer,
-                              bool same_mission = false) {
-    RegistrationRequest r;
-    r.uav_id = id;
-    r.writer = writer;
-    r.same_mission = [same_mission](const MissionIdentity&, const Trajectory&) {
-      return same_mission;
-    };
-    return r;
-  }
-
-  // A new mission for `id`, as the registration desk admits it.
-  void register_uav(std::uint32_t id, const dds::WriterGuid& writer = owner,
-                    std::uint64_t seed = 1) {
-    ASSERT_EQ(store.answer(request(id, writer)), Admission::new_mission);
-    store.admit(request(id, writer), prepared_mission(seed));
-  }
-
-  FleetStore::CommandOutcome command(std::uint32_t id, std::uint32_t segment, double speed_mps,
-                                     const dds::WriterGuid& writer = owner) {
-    return store.accept_command({id, segment, speed_mps, writer, clock.now(), std::nullopt});
-  }
-
-  SegmentTicket accept(std::uint32_t id, std::uint32_t segment, double speed_mps = 1.0) {
-    FleetStore::CommandOutcome outcome = command(id, segment, speed_mps);
-    EXPECT_TRUE(std::holds_alternative<SegmentTicket>(outcome))
-        << "seg " << segment << ": dropped " << drop_reason_name(std::get<DropReason>(outcome));
-    return std::get<SegmentTicket>(outcome);
-  }
-
-  // Flies segment `segment` of `id` at 1 m/s (always feasible: the speed it enters with).
-  void fly_segment(std::uint32_t id, std::uint32_t segment) {
-    const SegmentTicket ticket = accept(id, segment);
-    ASSERT_TRUE(store.complete_segment(ticket, fly(ticket)));
-  }
-
-  DropReason dropped(const FleetStore::CommandOutcome& outcome) {
-    EXPECT_TRUE(std::holds_alternative<DropReason>(outcome));
-    return std::get<DropReason>(outcome);
-  }
-
-  ServiceStats stats() const {
-    ServiceStats s;
-    counters.fill(s);
-    store.fill(s);
-    return s;
-  }
-
-  static inline const dds::WriterGuid owner = writer_guid(1);
-  static inline const dds::WriterGuid intruder = writer_guid(2);
-
-  FakeClock clock;
-  RecordingPublisher publisher;
-  Counters counters;
-  ChangeNotifier changes;
-  FleetStore store{publisher, counters, changes, clock.function()};
-};
 
 TEST_F(FleetStoreTest, FliesRegisteredThroughFlyingToDone) {
   register_uav(5);
@@ -135,16 +67,19 @@ TEST_F(FleetStoreTest, OneSegmentInFlightPerUav) {
   register_uav(1);
   const SegmentTicket ticket = accept(1, 0);
   EXPECT_EQ(dropped(command(1, 0, 1.0)), DropReason::wrong_segment);  // in flight
-  EXPECT_EQ(dropped(command(1, 1, 1.0)), DropReason::wrong_segment);  // its KPI is not out
   ASSERT_TRUE(store.complete_segment(ticket, fly(ticket)));
   EXPECT_EQ(dropped(command(1, 0, 1.0)), DropReason::wrong_segment);  // flown already
+  EXPECT_EQ(dropped(command(1, 3, 1.0)), DropReason::wrong_segment);  // not the next one
   accept(1, 1);
   EXPECT_EQ(stats().dropped(DropReason::wrong_segment), 3u);
+  EXPECT_EQ(store.state_of(1), UavState::flying);
+  EXPECT_TRUE(kept_tickets.empty());
 }
 
 TEST_F(FleetStoreTest, CommandsAreCheckedAgainstTheRecordAndTheFeasibleArms) {
   register_uav(1);
-  EXPECT_EQ(dropped(command(99, 0, 1.0)), DropReason::unknown);
+  // A uav_id with no record: kept for its registration (resume), then dropped.
+  EXPECT_TRUE(std::holds_alternative<CommandKept>(command(99, 0, 1.0)));
   EXPECT_EQ(dropped(command(1, 0, 1.0, intruder)), DropReason::wrong_writer);
   EXPECT_EQ(dropped(command(1, 0, 5.5)), DropReason::bad_speed);  // not in the set
   EXPECT_EQ(dropped(command(1, 0, std::numeric_limits<double>::quiet_NaN())),
@@ -161,6 +96,8 @@ TEST_F(FleetStoreTest, CommandsAreCheckedAgainstTheRecordAndTheFeasibleArms) {
   accept(1, 1, 3.0);
   store.set_accepting(false);
   EXPECT_EQ(dropped(command(1, 2, 1.0)), DropReason::shutting_down);
+  clock.advance(2s);  // StoreLimits::early_hold
+  store.expire_due(clock.now());
   const ServiceStats s = stats();
   EXPECT_EQ(s.dropped(DropReason::unknown), 1u);
   EXPECT_EQ(s.dropped(DropReason::wrong_writer), 1u);

@@ -62,19 +62,23 @@ TEST(ServiceSummary, OneLineWithRatesAndDrops) {
   now.kpi_batches_published = 12;
   now.missions_done = 30;
   now.registrations_accepted = 40;
-  now.rejections = {0, 1, 0, 2, 0, 0, 3, 0, 0};
+  now.rejections = {0, 1, 0, 2, 0, 0, 3, 0, 0, 0};
+  now.commands_replayed = 13;
+  now.kpis_superseded = 14;
   LatencySummary latency;
   latency.count = 500;
   latency.p50_ms = 0.25;
   latency.p99_ms = 2.5;
   const std::string line = format_summary(now, before, 2.0, latency);
-  EXPECT_EQ(line,
-            "uavs registered=1 flying=2 done=3 failed=0 expired=4 (since start: done=30 "
-            "expired=0 failed=0) kpi/s=250.0 cmd/s=500.0 loop_p50_ms=0.250 loop_p99_ms=2.500 "
-            "loops=500 registrations accepted=40 rejected=6 batches in=11 out=12 dropped unknown=5 "
-            "done=6 wrong_segment=7 "
-            "bad_speed=8 wrong_writer=9 shutting_down=0 batch_duplicate=1 batch_bound=2 "
-            "wrong_batch=3");
+  EXPECT_EQ(
+      line,
+      "uavs registered=1 flying=2 done=3 failed=0 expired=4 (since start: done=30 "
+      "expired=0 failed=0) kpi/s=250.0 cmd/s=500.0 loop_p50_ms=0.250 loop_p99_ms=2.500 "
+      "loops=500 registrations accepted=40 rejected=6 batches in=11 out=12 resumed replayed=13 "
+      "superseded=14 dropped unknown=5 "
+      "done=6 wrong_segment=7 "
+      "bad_speed=8 wrong_writer=9 shutting_down=0 batch_duplicate=1 batch_bound=2 "
+      "wrong_batch=3");
   EXPECT_EQ(now.dropped_total(), 41u);
 }
 

@@ -92,16 +92,18 @@ TEST(NetsvcLifecycle, DeactivateDisposesAndReactivateServesAgain) {
   EXPECT_TRUE(agent.wait_status_disposed(1, kWait));
   EXPECT_EQ(service.uav_state(1), std::nullopt);
 
-  // New readers: the agent's registration is delivered again (TRANSIENT_LOCAL).
+  // New readers: the agent's registration and commands are delivered again
+  // (TRANSIENT_LOCAL), and the flight goes on from segment 3.
   service.activate();
   ASSERT_TRUE(agent.wait_done(1, kWait));
   const auto flights = agent.flights(1);
-  ASSERT_EQ(flights.size(), 2u);
-  EXPECT_EQ(flights[0].kpis.size(), 3u);
-  EXPECT_EQ(flights[1].kpis.size(), 6u);
+  ASSERT_EQ(flights.size(), 1u);
+  ASSERT_EQ(flights[0].kpis.size(), 6u);
+  for (std::uint32_t k = 0; k < 6; ++k) EXPECT_EQ(flights[0].kpis[k].segment_index(), k);
+  EXPECT_GE(service.stats().commands_replayed, 2u);  // segment 0 may come after admission
 }
 
-TEST(NetsvcLifecycle, RestartedServiceServesTheLiveAgentFromSegmentZero) {
+TEST(NetsvcLifecycle, RestartedServiceResumesTheLiveAgentsFlight) {
   const Scenario scenario = small_scenario();
   const NetsvcConfig config = test_config(scenario);
   TestAgent agent("agent");
@@ -119,8 +121,8 @@ TEST(NetsvcLifecycle, RestartedServiceServesTheLiveAgentFromSegmentZero) {
   first.reset();
   EXPECT_TRUE(agent.wait_status_disposed(3, kWait));
 
-  // A new service on the same domain: nothing is written again, the durable registration
-  // reaches it, and it answers.
+  // A new service on the same domain: nothing is written again, the durable registration and
+  // command history reach it, and it answers.
   auto second = start_service(config);
   ASSERT_TRUE(agent.wait_done(3, kWait));
   const auto accepted = agent.wait_status(3, [&](const StatusEvent& e) {
@@ -133,15 +135,15 @@ TEST(NetsvcLifecycle, RestartedServiceServesTheLiveAgentFromSegmentZero) {
   EXPECT_EQ(stats.registrations_received, 1u);
   EXPECT_EQ(stats.registrations_accepted, 1u);
 
-  // The UAV's mission started over at segment 0, and it is exactly the offline mission.
+  // The flight went on at segment 2, and it is exactly the offline mission.
+  EXPECT_GE(stats.commands_replayed, 1u);  // segment 0 may come after admission
   const auto flights = agent.flights(3);
-  ASSERT_EQ(flights.size(), 2u);
-  ASSERT_EQ(flights[0].kpis.size(), 2u);
-  ASSERT_TRUE(flights[1].done);
+  ASSERT_EQ(flights.size(), 1u);
+  ASSERT_TRUE(flights[0].done);
   const ReferenceRun reference = reference_run(scenario, 3, 9, ucb);
-  ASSERT_EQ(flights[1].kpis.size(), reference.kpis.size());
+  ASSERT_EQ(flights[0].kpis.size(), reference.kpis.size());
   for (std::size_t k = 0; k < reference.kpis.size(); ++k) {
-    expect_same_kpi(flights[1].kpis[k], reference.kpis[k]);
+    expect_same_kpi(flights[0].kpis[k], reference.kpis[k]);
   }
 }
 

@@ -33,6 +33,7 @@ TEST(ServiceConfig, DefaultsAreValid) {
   EXPECT_TRUE(validate_service_config(c).empty());
   EXPECT_EQ(c.domain_id, 0u);
   EXPECT_EQ(c.clock, ClockMode::lockstep);
+  EXPECT_EQ(c.role, ServiceRole::primary);
   EXPECT_EQ(c.command_deadline_s, 10.0);
   EXPECT_EQ(c.done_linger_s, 5.0);
   EXPECT_EQ(c.max_uavs, 10'000);
@@ -137,6 +138,7 @@ service:
   shard_uav_ids: "1-5000,7000"
   udp_only: true
   clock: realtime
+  role: standby
   time_scale: 0.25
   command_deadline_s: 2.5
   done_linger_s: 0
@@ -159,6 +161,7 @@ service:
   EXPECT_EQ(c.shard_uav_ids, "1-5000,7000");
   EXPECT_TRUE(c.udp_only);
   EXPECT_EQ(c.clock, ClockMode::realtime);
+  EXPECT_EQ(c.role, ServiceRole::standby);
   EXPECT_EQ(c.time_scale, 0.25);
   EXPECT_EQ(c.command_deadline_s, 2.5);
   EXPECT_EQ(c.done_linger_s, 0.0);
@@ -193,6 +196,7 @@ TEST(ServiceConfig, WrongTypesNameTheField) {
 service:
   domain_id: -1
   clock: fast
+  role: backup
   time_scale: quick
   max_uavs: 2.5
   worker_threads: [1, 2]
@@ -206,6 +210,10 @@ service:
   ASSERT_NE(clock, nullptr);
   EXPECT_EQ(clock->value, "fast");
   EXPECT_EQ(clock->allowed, "lockstep or realtime");
+  const FieldError* role = find_field(load.errors, "service.role");
+  ASSERT_NE(role, nullptr);
+  EXPECT_EQ(role->value, "backup");
+  EXPECT_EQ(role->allowed, "primary or standby");
 }
 
 TEST(ServiceConfig, RangesAreCheckedWithValueAndAllowedRange) {
@@ -441,10 +449,11 @@ TEST(CommandLine, FlagsOverrideTheServiceFile) {
   yaml.replace(at, 17, "    enabled: false");
   const std::string file = ::testing::TempDir() + "netsvc_unsecured.yaml";
   std::ofstream(file) << yaml;
-  const NetsvcConfig config =
-      resolve_config(parse({"--service-config", file, "--domain", "9", "--clock", "realtime",
-                            "--time-scale", "0.5", "--max-uavs", "100", "--workers", "1"}));
+  const NetsvcConfig config = resolve_config(
+      parse({"--service-config", file, "--domain", "9", "--clock", "realtime", "--time-scale",
+             "0.5", "--max-uavs", "100", "--workers", "1", "--standby"}));
   EXPECT_EQ(config.service.domain_id, 9u);
+  EXPECT_EQ(config.service.role, ServiceRole::standby);
   EXPECT_EQ(config.service.clock, ClockMode::realtime);
   EXPECT_EQ(config.service.time_scale, 0.5);
   EXPECT_EQ(config.service.max_uavs, 100);

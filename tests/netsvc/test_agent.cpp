@@ -347,12 +347,21 @@ std::optional<TestAgent::Command> TestAgent::handle(const Event& event) {
       return std::nullopt;
     }
     if (!status.status.accepted() || (pilot.started && !pilot.lost)) return std::nullopt;
-    // Protocol step 3: a (new) accepted status starts the mission at segment 0.
-    const bool restart = pilot.started;
+    if (pilot.started) {
+      // A new service took the flight over (docs/dds.md, "When the service restarts"): it
+      // flies the commands already given again, from the command writer's history; the
+      // flight goes on where it is. A held segment is commanded now.
+      pilot.lost = false;
+      pilot.service = status.writer;
+      pilot.spec.hold_before.reset();
+      if (!pilot.held) return std::nullopt;
+      pilot.held = false;
+      return choose(pilot, pilot.held_arms, pilot.next_segment);
+    }
+    // Protocol step 3: the accepted status starts the mission at segment 0.
     pilot.started = true;
     pilot.lost = false;
     pilot.held = false;
-    if (restart) pilot.spec.hold_before.reset();
     pilot.service = status.writer;
     pilot.learner.reset();
     pilot.policy =

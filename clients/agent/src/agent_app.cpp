@@ -115,6 +115,19 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
       format_uav_ids(config.uav_ids), profile.policy.text, outcome.done.size(),
       outcome.failed.size(), means.travel_time_s, means.mean_power_W, means.disconnected_s,
       means.ho_rate_per_s, args.out);
+  // A service that died and was replaced (restarted, or a standby) shows as a long wait.
+  const auto longest =
+      std::max_element(results.begin(), results.end(), [](const UavResult& a, const UavResult& b) {
+        return a.longest_kpi_gap_s < b.longest_kpi_gap_s;
+      });
+  const FleetCounters counters = fleet.counters();
+  if (longest != results.end() && counters.resumes > 0) {
+    log->info(
+        "uavs={}: {} flights taken over by a new service; the longest wait for a KPI was "
+        "{:.3f} s (uav {}, segment {})",
+        format_uav_ids(config.uav_ids), counters.resumes, longest->longest_kpi_gap_s,
+        longest->uav_id, longest->longest_gap_segment);
+  }
   if (outcome.interrupted) {
     log->warn("uavs={}: stopped by signal {} before they finished", format_uav_ids(outcome.failed),
               outcome.signal);

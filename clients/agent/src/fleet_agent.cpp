@@ -192,6 +192,8 @@ FleetCounters FleetAgent::counters() const {
   c.status_impostor = m.status_impostor;
   c.kpi_impostor = m.kpi_impostor;
   c.restarts_held = m.restarts_held;
+  c.resumes = m.resumes;
+  c.kpis_held_for_resume = m.kpis_held_for_resume;
   c.kpi_batches = m.kpi_batches;
   c.kpi_batches_foreign = m.kpi_batches_foreign;
   c.command_batches = m.command_batches;
@@ -205,7 +207,8 @@ std::vector<UavResult> FleetAgent::results() const {
     const std::lock_guard lock(slot->mutex);
     const UavAgent& a = slot->agent;
     out.push_back({a.uav_id(), a.rd_seed(), a.state(), a.failure(), a.run(), a.segments_planned(),
-                   a.flight_wall_s(), slot->accepted_once});
+                   a.flight_wall_s(), slot->accepted_once, slot->longest_kpi_gap_s,
+                   slot->longest_gap_segment, slot->resumes});
   }
   return out;
 }

@@ -24,6 +24,10 @@ namespace {
 // clock offsets between hosts.
 constexpr double kStaleStatusMargin_s = 1.0;
 
+// KPIs from another participant than the flight's service, held per UAV (Slot::held_kpis): in
+// lock-step one is due at a time; the bound keeps a flood of forged ones small.
+constexpr std::size_t kMaxHeldKpis = 8;
+
 double seconds_of(const rtps::Time_t& t) {
   return static_cast<double>(t.seconds()) + static_cast<double>(t.nanosec()) * 1e-9;
 }
@@ -89,6 +93,15 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   dds::WriterOptions command_options;
   command_options.listener = &command_listener;
   command_options.mask = fdds::StatusMask::publication_matched();
+  // The writer keeps each flight's whole command history (TRANSIENT_LOCAL): a restarted
+  // service flies it again to where the flight is (docs/dds.md, "When the service restarts").
+  const auto history = static_cast<std::int32_t>(std::max(1, profile.scenario.mission.segments));
+  command_options.edit_qos = [history](fdds::DataWriterQos& qos) {
+    qos.history().depth = history;
+    qos.resource_limits().max_samples_per_instance = history;
+    const std::int32_t instances = qos.resource_limits().max_instances;
+    qos.resource_limits().max_samples = instances > 0 ? instances * history : 0;
+  };
   command_writer = &participant->create_writer(dds::TopicId::speed_command, command_options);
   agent_logger()->debug("uavs={}: filter \"{}\"", format_uav_ids(config.uav_ids),
                         filter.expression);
@@ -239,38 +252,59 @@ void FleetAgent::Impl::handle_kpi(const msg::LinkKpi& sample, const dds::WriterG
       *slot,
       [&](Pending& pending) {
         // Only the service that accepted the flight speaks for it: a KPI from any other
-        // participant (a forged one) is not acted on and does not count as heard.
+        // participant (a forged one) is not acted on and does not count as heard. It is held
+        // (a few per UAV): if that participant's acceptance is taken later (a restarted
+        // service), it is acted on then.
         if (slot->accepted_once && !dds::same_participant(writer, slot->status_writer)) {
           ++kpi_impostor;
+          if (slot->held_kpis.size() < kMaxHeldKpis) {
+            slot->held_kpis.emplace_back(writer, sample);
+            ++kpis_held_for_resume;
+          }
           return;
         }
-        slot->last_heard = Clock::now();
-        if (config.on_loop && slot->command_written != Clock::time_point{} &&
-            slot->command_segment == sample.segment_index()) {
-          config.on_loop(sample, slot->last_heard - slot->command_written);
-          slot->command_written = Clock::time_point{};
-        }
-        switch (slot->agent.on_kpi(sample)) {
-          case KpiOutcome::command:
-            pending.command = slot->agent.next_command();
-            break;
-          case KpiOutcome::done: {
-            const MissionSummary& s = slot->agent.run().summary;
-            agent_logger()->debug(
-                "uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s "
-                "HO={}",
-                slot->agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W, s.disconnected_s,
-                s.handovers);
-            break;
-          }
-          case KpiOutcome::ignored:
-            ++kpi_ignored;
-            break;
-          case KpiOutcome::failed:
-            break;
-        }
+        slot->held_kpis.clear();  // its service speaks: no takeover is under way
+        act_on_kpi(*slot, sample, pending);
       },
       gathered);
+}
+
+void FleetAgent::Impl::act_on_kpi(Slot& slot, const msg::LinkKpi& sample, Pending& pending) {
+  const Clock::time_point now = Clock::now();
+  slot.last_heard = now;
+  if (config.on_loop && slot.command_written != Clock::time_point{} &&
+      slot.command_segment == sample.segment_index()) {
+    config.on_loop(sample, now - slot.command_written);
+    slot.command_written = Clock::time_point{};
+  }
+  UavAgent& agent = slot.agent;
+  const std::size_t before = agent.segments_done();
+  const KpiOutcome outcome = agent.on_kpi(sample);
+  if (agent.segments_done() > before) {
+    const double gap_s = std::chrono::duration<double>(now - slot.last_kpi_at).count();
+    if (gap_s > slot.longest_kpi_gap_s) {
+      slot.longest_kpi_gap_s = gap_s;
+      slot.longest_gap_segment = sample.segment_index();
+    }
+    slot.last_kpi_at = now;
+  }
+  switch (outcome) {
+    case KpiOutcome::command:
+      pending.command = agent.next_command();
+      break;
+    case KpiOutcome::done: {
+      const MissionSummary& s = agent.run().summary;
+      agent_logger()->debug("uav={}: done segments={} T_tr={:.1f} s P={:.1f} W T_D={:.1f} s HO={}",
+                            agent.uav_id(), s.segments, s.travel_time_s, s.mean_power_W,
+                            s.disconnected_s, s.handovers);
+      break;
+    }
+    case KpiOutcome::ignored:
+      ++kpi_ignored;
+      break;
+    case KpiOutcome::failed:
+      break;
+  }
 }
 
 void FleetAgent::Impl::take_statuses(fdds::DataReader& reader) {
@@ -376,6 +410,7 @@ void FleetAgent::Impl::answer_waiting(Slot& slot, const msg::RegistrationStatus&
     slot.status_writer = writer;
     slot.last_status_at_s = written_at_s;
     slot.accepted_once = true;
+    slot.last_kpi_at = Clock::now();
     send_first_command(slot, pending);
   }
 }
@@ -431,10 +466,27 @@ void FleetAgent::Impl::restart_flight(Slot& slot, const msg::RegistrationStatus&
     slot.command_deferred = false;
     --deferred;
   }
-  if (slot.agent.restart(status)) {
-    slot.status_writer = writer;
-    slot.last_status_at_s = written_at_s;
-    send_first_command(slot, pending);
+  ++slot.resumes;
+  ++resumes;
+  std::vector<std::pair<dds::WriterGuid, msg::LinkKpi>> held_kpis;
+  held_kpis.swap(slot.held_kpis);
+  if (config.batch_id != 0) {
+    // Batched commands are not kept (docs/dds.md): the new service waits for segment 0.
+    if (slot.agent.restart(status)) {
+      slot.status_writer = writer;
+      slot.last_status_at_s = written_at_s;
+      slot.last_kpi_at = Clock::now();
+      send_first_command(slot, pending);
+    }
+    return;
+  }
+  if (!slot.agent.resume(status)) return;
+  slot.status_writer = writer;
+  slot.last_status_at_s = written_at_s;
+  // The new service's KPIs that came while its acceptance was held.
+  for (const auto& [from, kpi] : held_kpis) {
+    if (is_terminal(slot.agent.state())) break;
+    if (dds::same_participant(from, writer)) act_on_kpi(slot, kpi, pending);
   }
 }
 

@@ -60,6 +60,15 @@ struct Slot {
   // writer is gone (a restarted service; or an impostor, while the real one still runs).
   std::optional<HeldStatus> held_restart;
   bool command_deferred = false;
+  // KPIs from another participant than the flight's service: a restarted service may fly
+  // the segment before the agent takes (or even reads) its acceptance. Those of the
+  // participant whose acceptance is taken are acted on then; the others never are.
+  std::vector<std::pair<dds::WriterGuid, msg::LinkKpi>> held_kpis;
+  // The longest wait for a KPI: since the previous KPI, or since the acceptance.
+  Clock::time_point last_kpi_at{};
+  double longest_kpi_gap_s = 0.0;
+  std::uint32_t longest_gap_segment = 0;  // the segment whose KPI ended it
+  std::uint32_t resumes = 0;              // new services that took the flight over
   // The last command written (FleetConfig::on_loop): its segment and when.
   std::uint32_t command_segment = 0;
   Clock::time_point command_written{};
@@ -127,8 +136,12 @@ struct FleetAgent::Impl {
   void flush_held_restarts();
   void on_status_writer_matched(const fdds::SubscriptionMatchedStatus& status);
   bool status_writer_matched(const dds::WriterGuid& writer);
+  // A new acceptance of a flying UAV (a restarted service, or a standby that took over): the
+  // per-UAV flight resumes where it is; a batched one starts again from segment 0.
   void restart_flight(Slot& slot, const msg::RegistrationStatus& status,
                       const dds::WriterGuid& writer, double written_at_s, Pending& pending);
+  // A KPI of the slot's flight from its service (under the slot's lock).
+  void act_on_kpi(Slot& slot, const msg::LinkKpi& sample, Pending& pending);
   void check_timeouts();
 
   struct KpiListener : fdds::DataReaderListener {
@@ -175,7 +188,7 @@ struct FleetAgent::Impl {
   std::atomic<std::uint64_t> kpi_samples{0}, kpi_foreign{0}, kpi_ignored{0}, status_samples{0},
       status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0}, status_not_ours{0},
       status_impostor{0}, kpi_impostor{0}, restarts_held{0}, kpi_batches{0}, kpi_batches_foreign{0},
-      command_batches{0};
+      command_batches{0}, resumes{0}, kpis_held_for_resume{0};
   std::uint32_t command_round = 0;  // SpeedCommandBatch::round; the sender thread's
   std::atomic<std::size_t> held_restarts{0};
   std::atomic<std::size_t> held_answers{0};

@@ -67,7 +67,15 @@ nlohmann::json fleet_json(const std::vector<UavResult>& results, const AgentProf
   std::vector<std::uint32_t> done_ids;
   nlohmann::json failed = nlohmann::json::array();
   double energy_J = 0.0, speed_mps = 0.0, ho_per_km = 0.0;
+  // The longest wait for a KPI of any UAV, and the flights taken over by a new service.
+  nlohmann::json longest_gap = {{"s", 0.0}, {"uav_id", nullptr}, {"segment", nullptr}};
+  std::uint64_t resumes = 0;
   for (const UavResult& r : results) {
+    resumes += r.resumes;
+    if (r.longest_kpi_gap_s > longest_gap["s"].get<double>()) {
+      longest_gap = {
+          {"s", r.longest_kpi_gap_s}, {"uav_id", r.uav_id}, {"segment", r.longest_gap_segment}};
+    }
     if (r.state == UavState::done) {
       done.push_back(r.run.summary);
       done_ids.push_back(r.uav_id);
@@ -108,7 +116,9 @@ nlohmann::json fleet_json(const std::vector<UavResult>& results, const AgentProf
             {"beta_h", l.beta_h},
             {"beta_p", l.beta_p},
             {"c", l.c}}},
-          {"failed_uavs", failed}};
+          {"failed_uavs", failed},
+          {"longest_kpi_gap", longest_gap},
+          {"resumes", resumes}};
 }
 
 void write_fleet_outputs(const std::string& dir, const std::vector<UavResult>& results,

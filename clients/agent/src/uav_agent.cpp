@@ -74,7 +74,9 @@ std::optional<SpeedChoice> UavAgent::on_status(const msg::RegistrationStatus& st
     // (expired, internal error) ends it; any other rejection (a conflicting re-registration)
     // leaves the flight as it is.
     const std::uint16_t code = status.reason_code();
-    const bool about_our_flight = code == msg::REASON_EXPIRED || code == msg::REASON_INTERNAL_ERROR;
+    const bool about_our_flight = code == msg::REASON_EXPIRED ||
+                                  code == msg::REASON_INTERNAL_ERROR ||
+                                  code == msg::REASON_RESUME_CONFLICT;
     if (state_ != UavState::waiting && !about_our_flight) {
       agent_logger()->warn(
           "uav={}: ignoring a rejection (code={} {}) of a later registration "
@@ -98,6 +100,19 @@ std::optional<SpeedChoice> UavAgent::restart(const msg::RegistrationStatus& stat
       "restarted); flying the mission again from segment 0",
       uav_id_, segments_done());
   return start(status);
+}
+
+bool UavAgent::resume(const msg::RegistrationStatus& status) {
+  if (is_terminal(state_)) return false;
+  if (const auto mismatch = echo_mismatch(status)) {
+    fail(FailureKind::protocol, "a new service accepted the flight: " + *mismatch);
+    return false;
+  }
+  agent_logger()->info(
+      "uav={} seg={}: a new service accepted the registration; the flight goes on where it "
+      "is (the service flies the commands already given again)",
+      uav_id_, segments_done());
+  return true;
 }
 
 std::optional<SpeedChoice> UavAgent::start(const msg::RegistrationStatus& status) {

@@ -35,6 +35,9 @@ void add_command_line(CLI::App& app, CommandLine& c) {
   app.add_flag("--udp-only", c.udp_only,
                "service.udp_only: UDPv4 only, no shared memory (default: both)");
   add_override(app, "--clock", c.clock, "service.clock: lockstep (default) or realtime");
+  app.add_flag("--standby", c.standby,
+               "service.role: standby: follow the shard's flights silently and take them over "
+               "when no other service speaks for it (default: primary)");
   add_override(app, "--time-scale", c.time_scale,
                "service.time_scale: realtime wall seconds per simulated second (default 1)");
   add_override(app, "--command-deadline", c.command_deadline_s,
@@ -82,6 +85,7 @@ NetsvcConfig resolve_config(const CommandLine& c) {
   if (c.partition) service.partition = *c.partition;
   if (c.shard_uav_ids) service.shard_uav_ids = *c.shard_uav_ids;
   if (c.udp_only) service.udp_only = true;
+  if (c.standby) service.role = ServiceRole::standby;
   if (c.security_dir) {
     service.security.enabled = true;
     service.security.files = dds::security_files_in(*c.security_dir, c.security_identity);

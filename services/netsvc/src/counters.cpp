@@ -16,6 +16,8 @@ void Counters::fill(ServiceStats& s) const {
     s.commands_dropped[i] = commands_dropped[i].load(relaxed);
   }
   s.kpis_published = kpis_published.load(relaxed);
+  s.commands_replayed = commands_replayed.load(relaxed);
+  s.kpis_superseded = kpis_superseded.load(relaxed);
   s.command_batches_received = command_batches_received.load(relaxed);
   s.kpi_batches_published = kpi_batches_published.load(relaxed);
   s.answers_withheld = answers_withheld.load(relaxed);

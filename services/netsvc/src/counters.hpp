@@ -23,6 +23,8 @@ struct Counters {
   Counter commands_accepted{0};
   std::array<Counter, kDropReasons> commands_dropped{};
   Counter kpis_published{0};
+  Counter commands_replayed{0};
+  Counter kpis_superseded{0};
   Counter command_batches_received{0};
   Counter kpi_batches_published{0};
   Counter answers_withheld{0};

@@ -25,7 +25,9 @@ template <class T>
 class SampleListener final : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using Clock = std::chrono::steady_clock;
-  using Handler = std::function<void(const T&, const dds::WriterGuid&, Clock::time_point)>;
+  // The sample, its writer, when it was taken (steady clock) and when it was written (the
+  // writer's source timestamp, system clock, in seconds).
+  using Handler = std::function<void(const T&, const dds::WriterGuid&, Clock::time_point, double)>;
 
   SampleListener(std::string topic, Handler handler)
       : topic_(std::move(topic)), handler_(std::move(handler)) {}
@@ -35,7 +37,11 @@ class SampleListener final : public eprosima::fastdds::dds::DataReaderListener {
                      [this](const T& sample, const eprosima::fastdds::dds::SampleInfo& info) {
                        // Disposals and unregistrations of the agents' instances carry no data:
                        // nothing to do.
-                       if (info.valid_data) handler_(sample, dds::writer_guid(info), Clock::now());
+                       if (info.valid_data) {
+                         handler_(sample, dds::writer_guid(info), Clock::now(),
+                                  static_cast<double>(info.source_timestamp.seconds()) +
+                                      static_cast<double>(info.source_timestamp.nanosec()) * 1e-9);
+                       }
                      });
   }
 

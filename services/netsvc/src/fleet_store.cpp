@@ -259,7 +259,9 @@ void FleetStore::admit(const RegistrationRequest& request, PreparedMission prepa
       ->debug("uav={}: registered segments={} speeds={} altitude_m={} path_m={} owner={} batch={}",
               uav_id, plan.segments, plan.speeds_mps.size(), plan.altitude_m,
               plan.trajectory->length_m(), prefix_text(writer), request.batch_id);
+  const std::optional<SegmentTicket> first = take_early(stripe, uav_id, record);
   publish_outbox(stripe, std::move(lock));
+  if (first) fly_kept(*first);
 }
 
 StatusAccepted FleetStore::accepted_event(const StatusInstance& instance, const Record& record) {
@@ -271,28 +273,33 @@ StatusAccepted FleetStore::accepted_event(const StatusInstance& instance, const 
 
 void FleetStore::drop_command(const CommandRequest& command, DropReason reason,
                               const std::string& detail) {
+  dropped(command, reason, [&] { return detail; });
+}
+
+DropReason FleetStore::dropped(const CommandRequest& command, DropReason reason,
+                               const std::function<std::string()>& detail) {
   Counters::bump(counters_.commands_dropped[static_cast<std::size_t>(reason)]);
   log_.drop(command.uav_id, command.segment_index, command.speed_mps, reason, command.received,
-            [&] { return detail; });
+            detail);
+  return reason;
 }
 
 FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& command) {
-  // `detail` only runs when the rate limit lets the line through.
-  const auto drop = [&](DropReason reason, const auto& detail) -> CommandOutcome {
-    Counters::bump(counters_.commands_dropped[static_cast<std::size_t>(reason)]);
-    log_.drop(command.uav_id, command.segment_index, command.speed_mps, reason, command.received,
-              detail);
-    return reason;
-  };
   if (!accepting_.load()) {
-    return drop(DropReason::shutting_down, [] { return "the service is shutting down"; });
+    return dropped(command, DropReason::shutting_down,
+                   [] { return "the service is shutting down"; });
   }
   Stripe& stripe = stripe_of(command.uav_id);
-  const std::lock_guard lock(stripe.mutex);
+  std::unique_lock lock(stripe.mutex);
   Record* record = find(stripe, command.uav_id);
-  if (record == nullptr) return drop(DropReason::unknown, [] { return "no such UAV"; });
+  if (record == nullptr) {
+    // A per-UAV command may come before its registration is admitted: a restarted service
+    // receives both histories at once, on two topics.
+    if (!command.batch_id) return keep_early(stripe, command, now_());
+    return dropped(command, DropReason::unknown, [] { return "no such UAV"; });
+  }
   if (!dds::same_participant(command.writer, record->owner)) {
-    return drop(DropReason::wrong_writer, [&] {
+    return dropped(command, DropReason::wrong_writer, [&] {
       return "writer " + dds::to_string(command.writer) +
              " is not of the registering participant " + prefix_text(record->owner);
     });
@@ -300,50 +307,224 @@ FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& comm
   // A batch entry is for a UAV of that batch (the participant is checked above); the per-UAV
   // topic serves every UAV.
   if (command.batch_id && *command.batch_id != record->batch_id) {
-    return drop(DropReason::wrong_batch, [&] {
+    return dropped(command, DropReason::wrong_batch, [&] {
       return record->batch_id == 0 ? std::string("the UAV uses the per-UAV topics")
                                    : fmt::format("the UAV is in batch {}", record->batch_id);
     });
   }
   if (!is_live(record->state)) {
-    return drop(DropReason::done,
-                [&] { return std::string("the UAV is ") + state_name(record->state); });
+    return dropped(command, DropReason::done,
+                   [&] { return std::string("the UAV is ") + state_name(record->state); });
   }
-  // One segment in flight per UAV.
-  if (record->busy) {
-    return drop(DropReason::wrong_segment,
-                [&] { return fmt::format("segment {} is in flight", record->next_segment); });
+  CommandOutcome outcome = decide_command(stripe, command.uav_id, *record, command, false);
+  publish_outbox(stripe, std::move(lock));  // a resume conflict's status
+  return outcome;
+}
+
+FleetStore::CommandOutcome FleetStore::decide_command(Stripe& stripe, std::uint32_t uav_id,
+                                                      Record& record, const CommandRequest& command,
+                                                      bool from_history) {
+  // Kept commands are per-UAV ones of per-UAV flights: the batched protocol flies a UAV
+  // again from segment 0 after a restart (docs/dds.md).
+  const bool resumable = !command.batch_id && record.batch_id == 0;
+  const std::uint32_t segment = command.segment_index;
+  const std::size_t segments = record.mission->plan().segments;
+  // One segment in flight per UAV; the owner's commands for later ones wait their turn.
+  if (record.busy) {
+    if (resumable && segment > record.next_segment && segment < segments) {
+      return keep_ahead(record, command);
+    }
+    return dropped(command, DropReason::wrong_segment,
+                   [&] { return fmt::format("segment {} is in flight", record.next_segment); });
   }
-  if (command.segment_index != record->next_segment) {
-    return drop(DropReason::wrong_segment,
-                [&] { return fmt::format("expected seg={}", record->next_segment); });
+  if (segment != record.next_segment) {
+    if (resumable && (segment >= segments || (record.next_segment == 0 && segment > 0))) {
+      resume_conflict(
+          stripe, uav_id, record,
+          segment >= segments
+              ? fmt::format("a command for segment {}, past the mission's {} segments", segment,
+                            segments)
+              : fmt::format("the flight's first command is for segment {}: the commands of "
+                            "segments 0 to {} never came (the agent's speed_command writer "
+                            "keeps fewer than the mission's {} segments)",
+                            segment, segment - 1, segments),
+          now_());
+      return DropReason::wrong_segment;
+    }
+    return dropped(command, DropReason::wrong_segment,
+                   [&] { return fmt::format("expected seg={}", record.next_segment); });
   }
-  const std::vector<double>& speeds = record->mission->plan().speeds_mps;
-  const std::optional<std::size_t> arm = dds::arm_of_speed(speeds, command.speed_mps);
-  const auto& feasible = record->feasible_arms;
-  if (!arm || !std::binary_search(feasible.begin(), feasible.end(), *arm)) {
-    return drop(DropReason::bad_speed, [&] {
-      const dds::NextSpeedRange range = dds::next_speed_range(speeds, feasible);
-      return fmt::format("{}; feasible [{}, {}] m/s",
-                         arm ? "a speed of the set, not reachable under a_max"
-                             : "not a speed of the set (within 1e-9)",
-                         range.v_lo_mps, range.v_hi_mps);
-    });
+  auto arm = arm_for(record, command.speed_mps);
+  if (auto* why = std::get_if<std::string>(&arm)) {
+    if (from_history) {
+      resume_conflict(stripe, uav_id, record,
+                      fmt::format("the kept command of segment {} asks for {} m/s: {}", segment,
+                                  command.speed_mps, *why),
+                      now_());
+      return DropReason::bad_speed;
+    }
+    return dropped(command, DropReason::bad_speed, [&] { return *why; });
   }
-  record->busy = true;
+  if (from_history) Counters::bump(counters_.commands_replayed);
+  return make_ticket(record, command, std::get<std::size_t>(arm), from_history);
+}
+
+std::variant<std::size_t, std::string> FleetStore::arm_for(const Record& record,
+                                                           double speed_mps) const {
+  const std::vector<double>& speeds = record.mission->plan().speeds_mps;
+  const std::optional<std::size_t> arm = dds::arm_of_speed(speeds, speed_mps);
+  const auto& feasible = record.feasible_arms;
+  if (arm && std::binary_search(feasible.begin(), feasible.end(), *arm)) return *arm;
+  const dds::NextSpeedRange range = dds::next_speed_range(speeds, feasible);
+  return fmt::format("{}; feasible [{}, {}] m/s",
+                     arm ? "a speed of the set, not reachable under a_max"
+                         : "not a speed of the set (within 1e-9)",
+                     range.v_lo_mps, range.v_hi_mps);
+}
+
+SegmentTicket FleetStore::make_ticket(Record& record, const CommandRequest& command,
+                                      std::size_t arm, bool kept) {
+  record.busy = true;
   ++busy_count_;
   Counters::bump(counters_.commands_accepted);
   SegmentTicket ticket;
   ticket.uav_id = command.uav_id;
   ticket.segment_index = command.segment_index;
-  ticket.arm = *arm;
+  ticket.arm = arm;
   ticket.received = command.received;
-  ticket.owner = record->owner;
-  ticket.batch = batch_of(*record);
-  ticket.generation = record->generation;
-  ticket.mission = record->mission;
-  ticket.world = record->world;
+  ticket.owner = record.owner;
+  ticket.batch = batch_of(record);
+  ticket.generation = record.generation;
+  ticket.mission = record.mission;
+  ticket.world = record.world;
+  ticket.kept = kept;
+  ticket.written_s = command.written_s;
   return ticket;
+}
+
+bool FleetStore::next_command_kept(const SegmentTicket& ticket) const {
+  const Stripe& stripe = stripe_of(ticket.uav_id);
+  const std::lock_guard lock(stripe.mutex);
+  const auto it = stripe.records.find(ticket.uav_id);
+  if (it == stripe.records.end() || it->second.generation != ticket.generation) return false;
+  const auto& ahead = it->second.ahead;
+  return !ahead.empty() && ahead.front().segment_index == ticket.segment_index + 1;
+}
+
+FleetStore::CommandOutcome FleetStore::keep_ahead(Record& record, const CommandRequest& command) {
+  auto& ahead = record.ahead;
+  const auto at = std::lower_bound(ahead.begin(), ahead.end(), command.segment_index,
+                                   [](const CommandRequest& kept, std::uint32_t segment) {
+                                     return kept.segment_index < segment;
+                                   });
+  if (at != ahead.end() && at->segment_index == command.segment_index) {
+    return dropped(command, DropReason::wrong_segment, [&] {
+      return fmt::format("a command for segment {} is kept already", command.segment_index);
+    });
+  }
+  if (ahead.size() >= limits_.max_commands_ahead) {
+    return dropped(command, DropReason::wrong_segment, [&] {
+      return fmt::format("{} commands are kept for later segments already", ahead.size());
+    });
+  }
+  ahead.insert(at, command);
+  return CommandKept{};
+}
+
+FleetStore::CommandOutcome FleetStore::keep_early(Stripe& stripe, const CommandRequest& command,
+                                                  Clock::time_point now) {
+  if (early_count_.load() >= limits_.max_early_commands) {
+    return dropped(command, DropReason::unknown, [&] {
+      return fmt::format("no such UAV ({} commands wait for their registration already)",
+                         limits_.max_early_commands);
+    });
+  }
+  const auto [it, inserted] = stripe.early.try_emplace(command.uav_id);
+  Early& early = it->second;
+  if (early.commands.size() >= limits_.max_commands_ahead) {
+    return dropped(command, DropReason::unknown, [&] {
+      return fmt::format("no such UAV ({} of its commands wait for its registration already)",
+                         early.commands.size());
+    });
+  }
+  if (inserted) {
+    early.generation = stripe.next_generation++;
+    stripe.due.push({now + limits_.early_hold, command.uav_id, early.generation, Due::early});
+  }
+  early.commands.push_back(command);
+  ++early_count_;
+  return CommandKept{};
+}
+
+std::optional<SegmentTicket> FleetStore::take_early(Stripe& stripe, std::uint32_t uav_id,
+                                                    Record& record) {
+  const auto it = stripe.early.find(uav_id);
+  if (it == stripe.early.end()) return std::nullopt;
+  const std::vector<CommandRequest> commands = std::move(it->second.commands);
+  stripe.early.erase(it);
+  early_count_ -= commands.size();
+  std::optional<SegmentTicket> ticket;
+  for (const CommandRequest& command : commands) {
+    if (!is_live(record.state)) {
+      dropped(command, DropReason::done,
+              [&] { return std::string("the UAV is ") + state_name(record.state); });
+    } else if (!dds::same_participant(command.writer, record.owner)) {
+      dropped(command, DropReason::wrong_writer, [&] {
+        return "writer " + dds::to_string(command.writer) +
+               " is not of the registering participant " + prefix_text(record.owner);
+      });
+    } else if (auto outcome = decide_command(stripe, uav_id, record, command, true);
+               std::holds_alternative<SegmentTicket>(outcome)) {
+      ticket = std::get<SegmentTicket>(std::move(outcome));
+    }
+  }
+  return ticket;
+}
+
+void FleetStore::drop_early(Stripe& stripe, std::uint32_t uav_id, const char* why) {
+  const auto it = stripe.early.find(uav_id);
+  if (it == stripe.early.end()) return;
+  early_count_ -= it->second.commands.size();
+  for (const CommandRequest& command : it->second.commands) {
+    dropped(command, DropReason::unknown, [&] { return std::string(why); });
+  }
+  stripe.early.erase(it);
+}
+
+std::optional<SegmentTicket> FleetStore::ticket_from_ahead(Stripe& stripe, std::uint32_t uav_id,
+                                                           Record& record) {
+  const CommandRequest command = std::move(record.ahead.front());
+  record.ahead.pop_front();
+  if (command.segment_index != record.next_segment) {
+    // Commands of one writer come in order: a hole here is not a history, but a command
+    // written ahead of its KPI. It and the later ones are dropped.
+    dropped(command, DropReason::wrong_segment,
+            [&] { return fmt::format("expected seg={}", record.next_segment); });
+    while (!record.ahead.empty()) {
+      dropped(record.ahead.front(), DropReason::wrong_segment,
+              [&] { return fmt::format("expected seg={}", record.next_segment); });
+      record.ahead.pop_front();
+    }
+    return std::nullopt;
+  }
+  auto outcome = decide_command(stripe, uav_id, record, command, true);
+  if (auto* ticket = std::get_if<SegmentTicket>(&outcome)) return std::move(*ticket);
+  return std::nullopt;
+}
+
+void FleetStore::resume_conflict(Stripe& stripe, std::uint32_t uav_id, Record& record,
+                                 const std::string& why, Clock::time_point now) {
+  std::string reason = fmt::format("{}; segments flown: {} of {}", why, record.next_segment,
+                                   record.mission->plan().segments);
+  logger(kRegistryLog)->warn("uav={}: the command history cannot be flown: {}", uav_id, reason);
+  for (const CommandRequest& kept : record.ahead) {
+    dropped(kept, DropReason::wrong_segment, [] { return "the flight ended"; });
+  }
+  record.ahead.clear();
+  finish(stripe, uav_id, record, UavState::failed, now);
+  Counters::bump(counters_.rejections[msg::REASON_RESUME_CONFLICT]);
+  stripe.outbox.emplace_back(
+      StatusRejected{uav_id, record.owner, msg::REASON_RESUME_CONFLICT, std::move(reason)});
 }
 
 bool FleetStore::complete_segment(const SegmentTicket& ticket, FlownSegment flown) {
@@ -362,7 +543,20 @@ bool FleetStore::complete_segment(const SegmentTicket& ticket, FlownSegment flow
   } else if (record->state == UavState::registered) {
     set_state(*record, UavState::flying);
   }
+  // The owner's command for the next segment is here already: the agent had this KPI (it
+  // answers a KPI with the next command), so the KPI is not written again; the next segment
+  // flies at once. This is how a restarted service goes through a flight's history.
+  std::optional<SegmentTicket> kept;
+  if (is_live(record->state) && !record->ahead.empty()) {
+    kept = ticket_from_ahead(stripe, id, *record);
+  }
   note_activity(stripe, id, *record, now);
+  if (kept) {
+    Counters::bump(counters_.kpis_superseded);
+    publish_outbox(stripe, std::move(lock));
+    fly_kept(*kept);
+    return true;
+  }
   const MissionPlan& plan = record->mission->plan();
   const dds::NextSpeedRange next = dds::next_speed_range(plan.speeds_mps, record->feasible_arms);
   const bool joins_batch = !record->kpi_instance;
@@ -372,6 +566,10 @@ bool FleetStore::complete_segment(const SegmentTicket& ticket, FlownSegment flow
   stripe.outbox.emplace_back(SegmentKpi{id, std::move(flown.segment), plan.altitude_m,
                                         next.v_lo_mps, next.v_hi_mps, batch_of(*record),
                                         joins_batch});
+  if (keep_last_kpi_) {
+    record->last_kpi = std::get<SegmentKpi>(stripe.outbox.back());
+    record->reassert_kpi = false;
+  }
   publish_outbox(stripe, std::move(lock));
   return true;
 }
@@ -444,6 +642,17 @@ void FleetStore::expire(Stripe& stripe, std::uint32_t uav_id, Record& record,
 bool FleetStore::handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry,
                             Clock::time_point now) {
   const std::uint32_t id = entry.uav_id;
+  if (entry.kind == Due::early) {
+    const auto it = stripe.early.find(id);
+    if (it == stripe.early.end() || it->second.generation != entry.generation) return false;
+    // A registration still waiting to be handled may be this uav_id's.
+    if (registrations_pending_ != nullptr && registrations_pending_->load() > 0) {
+      stripe.due.push({now + limits_.early_hold, id, entry.generation, Due::early});
+      return false;
+    }
+    drop_early(stripe, id, "no such UAV: no registration of it came");
+    return true;  // drop counts changed
+  }
   if (entry.kind == Due::rejection) {
     const auto it = stripe.loose_by_generation.find(entry.generation);
     if (it == stripe.loose_by_generation.end()) return false;  // answered again, or admitted
@@ -496,6 +705,42 @@ bool FleetStore::wait_idle(Clock::time_point deadline) const {
   }
 }
 
+std::size_t FleetStore::reassert_statuses() {
+  std::size_t flights = 0;
+  for (Stripe& stripe : stripes_) {
+    std::unique_lock lock(stripe.mutex);
+    for (auto& [id, record] : stripe.records) {
+      if (!is_live(record.state)) continue;
+      ++flights;
+      stripe.outbox.emplace_back(accepted_event({id, record.owner}, record));
+      record.reassert_kpi = !record.busy && record.last_kpi.has_value();
+    }
+    publish_outbox(stripe, std::move(lock));
+  }
+  changes_.notify();
+  return flights;
+}
+
+std::size_t FleetStore::reassert_kpis(const std::function<bool(const dds::WriterGuid&)>& ready) {
+  std::size_t left = 0;
+  for (Stripe& stripe : stripes_) {
+    std::unique_lock lock(stripe.mutex);
+    for (auto& [id, record] : stripe.records) {
+      if (!record.reassert_kpi) continue;
+      if (!is_live(record.state) || record.busy) {  // moved on since: its next KPI will come
+        record.reassert_kpi = false;
+      } else if (ready(record.owner)) {
+        record.reassert_kpi = false;
+        stripe.outbox.emplace_back(*record.last_kpi);
+      } else {
+        ++left;
+      }
+    }
+    publish_outbox(stripe, std::move(lock));
+  }
+  return left;
+}
+
 void FleetStore::dispose_all() {
   for (Stripe& stripe : stripes_) {
     std::unique_lock lock(stripe.mutex);
@@ -512,6 +757,8 @@ void FleetStore::dispose_all() {
       stripe.outbox.emplace_back(StatusDisposed{instance.first, instance.second});
     }
     stripe.records.clear();
+    for (const auto& [id, early] : stripe.early) early_count_ -= early.commands.size();
+    stripe.early.clear();
     stripe.due.clear();
     publish_outbox(stripe, std::move(lock));
   }

@@ -28,6 +28,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -67,6 +68,16 @@ struct StoreLimits {
   // participant may hold at once; its further rejections are counted, logged and not
   // written, so a flood of bad registrations cannot grow the status writer without bound.
   std::uint64_t max_loose_answers_per_participant = 1000;
+  // Resume (docs/dds.md, "When the service restarts"): a restarted service receives each
+  // live flight's command history at once (the agents' speed_command writers are
+  // TRANSIENT_LOCAL) and flies it again, one segment after another.
+  // Commands of one UAV held for later segments while one is in flight.
+  std::size_t max_commands_ahead = 1024;
+  // Commands that came before their UAV's registration was admitted (the registration and
+  // the history travel on two topics): all UAVs together, and how long one is kept while no
+  // registration is waiting to be handled; then it is dropped as `unknown`.
+  std::uint64_t max_early_commands = 200'000;
+  Duration early_hold = std::chrono::seconds(2);
 };
 
 // A registration in the store's terms, after the field check.
@@ -103,7 +114,12 @@ struct CommandRequest {
   // The SpeedCommandBatch's batch_id when the command is an entry of one; nullopt on the
   // per-UAV topic (which serves batched UAVs too).
   std::optional<std::uint32_t> batch_id;
+  double written_s = 0.0;  // the agent's source timestamp (system clock)
 };
+
+// A command kept for later: for a segment after the one in flight, or for a UAV whose
+// registration is on its way. It is flown (or refused) in segment order.
+struct CommandKept {};
 
 // One accepted command: the segment its holder must fly, then complete or fail.
 struct SegmentTicket {
@@ -116,6 +132,9 @@ struct SegmentTicket {
   std::uint64_t generation = 0;  // of the record that accepted it
   std::shared_ptr<Mission> mission;
   std::shared_ptr<const MissionWorld> world;  // the mission's world (for the sampler)
+  // A kept command's (resume): when the agent wrote it, for the realtime clock.
+  bool kept = false;
+  double written_s = 0.0;
 };
 
 // A segment flown by core: its result and the arms feasible for the next one.
@@ -128,7 +147,9 @@ class FleetStore {
  public:
   using Clock = std::chrono::steady_clock;
   using Now = std::function<Clock::time_point()>;
-  using CommandOutcome = std::variant<SegmentTicket, DropReason>;
+  using CommandOutcome = std::variant<SegmentTicket, DropReason, CommandKept>;
+  // Where the tickets of kept commands go (the worker pool); called without a lock held.
+  using Flyer = std::function<void(const SegmentTicket&)>;
   static constexpr std::size_t kStripes = 64;
 
   FleetStore(FleetPublisher& publisher, Counters& counters, ChangeNotifier& changes,
@@ -138,6 +159,13 @@ class FleetStore {
 
   // Before the service's threads start (not concurrently with decisions).
   void set_limits(const StoreLimits& limits) { limits_ = limits; }
+  void set_flyer(Flyer flyer) { flyer_ = std::move(flyer); }
+  // A standby keeps each flight's last KPI, to write it again when it takes over.
+  void set_keep_last_kpi(bool keep) { keep_last_kpi_ = keep; }
+  // Registrations received and not yet handled: early commands are kept while there are any.
+  void set_registrations_pending(const std::atomic<std::uint64_t>* pending) {
+    registrations_pending_ = pending;
+  }
 
   // While not accepting, registrations are answered REASON_SHUTTING_DOWN and commands dropped.
   void set_accepting(bool accepting) { accepting_.store(accepting); }
@@ -153,14 +181,22 @@ class FleetStore {
   // replacing a finished one; the accepted status is published.
   void admit(const RegistrationRequest& request, PreparedMission prepared);
 
-  // A command: a ticket for the segment, or why it is dropped (counted and rate-limit logged).
+  // A command: a ticket for the segment, kept for later (a per-UAV command for a segment after
+  // the one in flight, or for a uav_id not admitted yet), or why it is dropped (counted and
+  // rate-limit logged). A flight's first command for a segment after 0, or any command past
+  // the mission's end, ends the flight (REASON_RESUME_CONFLICT): the history cannot be flown.
   CommandOutcome accept_command(const CommandRequest& command);
   // A command dropped before accept_command (an entry of a malformed SpeedCommandBatch):
   // counted and rate-limit logged as the store's own drops.
   void drop_command(const CommandRequest& command, DropReason reason, const std::string& detail);
   // The ticket's segment was flown: the record moves on (FLYING or DONE) and the KPI is
-  // published. False if the ticket's record is gone (deactivate gave up waiting for it).
+  // published, unless the owner's command for the next segment is here already (the agent
+  // had this KPI: a resumed flight), which is then flown. False if the ticket's record is
+  // gone (deactivate gave up waiting for it).
   bool complete_segment(const SegmentTicket& ticket, FlownSegment flown);
+  // Whether the owner's command for the segment after the ticket's is kept already (its KPI
+  // will not be written: the realtime clock need not wait for it).
+  bool next_command_kept(const SegmentTicket& ticket) const;
   // The ticket's segment could not be flown: the UAV is FAILED (REASON_INTERNAL_ERROR).
   void fail_segment(const SegmentTicket& ticket, const std::string& error);
 
@@ -170,6 +206,14 @@ class FleetStore {
 
   // Waits until no segment is in flight; false at the deadline (steady_clock).
   bool wait_idle(Clock::time_point deadline) const;
+  // A takeover (hot standby): the accepted status of every live flight is published, and the
+  // last KPI of every one with no segment in flight is marked for reassert_kpis (the agent
+  // may be waiting for it: the old service flew the segment and died). Returns the flights.
+  std::size_t reassert_statuses();
+  // Publishes the marked KPIs whose owner `ready` says reads KPIs now (a new KPI writer is
+  // matched by the agents' readers a moment after it is created); returns how many are left.
+  std::size_t reassert_kpis(const std::function<bool(const dds::WriterGuid&)>& ready);
+
   // Disposes every instance and forgets every UAV (deactivate; call when idle).
   void dispose_all();
 
@@ -197,12 +241,24 @@ class FleetStore {
                                       // is a member of its batch's instance
     bool silence_queued = false;      // its silence deadline is in the expiry queue
     Clock::time_point last_activity;  // last status or KPI decided
+    // The owner's per-UAV commands for segments after next_segment, in segment order (kept
+    // while a segment is in flight).
+    std::deque<CommandRequest> ahead;
+    std::optional<SegmentKpi> last_kpi;  // set_keep_last_kpi: the last KPI decided
+    bool reassert_kpi = false;           // reassert_statuses marked last_kpi
+  };
+
+  // Per-UAV commands for a uav_id with no live record, in arrival order.
+  struct Early {
+    std::vector<CommandRequest> commands;
+    std::uint64_t generation = 0;  // of its expiry entry
   };
 
   enum class Due : std::uint8_t {
-    silence,   // a live UAV's command deadline
-    linger,    // a finished UAV's instances
-    rejection  // a loose status instance (below)
+    silence,    // a live UAV's command deadline
+    linger,     // a finished UAV's instances
+    rejection,  // a loose status instance (below)
+    early       // a uav_id's early commands
   };
 
   // A status instance: the uav_id and the registration writer it answers (status.idl).
@@ -216,6 +272,7 @@ class FleetStore {
     // their linger entry, and back.
     std::map<StatusInstance, std::uint64_t> loose;
     std::unordered_map<std::uint64_t, StatusInstance> loose_by_generation;
+    std::unordered_map<std::uint32_t, Early> early;
     ExpiryQueue<Due> due;
     std::uint64_t next_generation = 1;
     std::vector<FleetEvent> outbox;   // decided, not yet published, in decision order
@@ -253,6 +310,35 @@ class FleetStore {
   // One due entry; true if something changed.
   bool handle_due(Stripe& stripe, const ExpiryQueue<Due>::Entry& entry, Clock::time_point now);
   std::uint64_t live_count() const;
+  // Kept commands (resume).
+  // A live record's command, after the record checks: a ticket, kept for later, dropped, or
+  // (from_history: a kept command, or resumable and impossible) the end of the flight.
+  CommandOutcome decide_command(Stripe& stripe, std::uint32_t uav_id, Record& record,
+                                const CommandRequest& command, bool from_history);
+  CommandOutcome keep_early(Stripe& stripe, const CommandRequest& command, Clock::time_point now);
+  // The early commands of a record just admitted, in order: each decided as kept ones are; a
+  // ticket to fly, if one was made.
+  std::optional<SegmentTicket> take_early(Stripe& stripe, std::uint32_t uav_id, Record& record);
+  void drop_early(Stripe& stripe, std::uint32_t uav_id, const char* why);
+  CommandOutcome keep_ahead(Record& record, const CommandRequest& command);
+  // The ticket of record.ahead's first command if it is for next_segment and flyable; else
+  // the flight ends (resume_conflict) or the kept commands are dropped; nullopt then.
+  std::optional<SegmentTicket> ticket_from_ahead(Stripe& stripe, std::uint32_t uav_id,
+                                                 Record& record);
+  // Marks the record busy and counts the command accepted.
+  SegmentTicket make_ticket(Record& record, const CommandRequest& command, std::size_t arm,
+                            bool kept);
+  void fly_kept(const SegmentTicket& ticket) {
+    if (flyer_) flyer_(ticket);
+  }
+  // Counts and rate-limit logs a dropped command; `detail` runs only for a logged line.
+  DropReason dropped(const CommandRequest& command, DropReason reason,
+                     const std::function<std::string()>& detail);
+  // Ends a live flight whose command history cannot be flown (REASON_RESUME_CONFLICT).
+  void resume_conflict(Stripe& stripe, std::uint32_t uav_id, Record& record, const std::string& why,
+                       Clock::time_point now);
+  // Why a command's speed cannot fly the record's next segment; nullopt with its arm.
+  std::variant<std::size_t, std::string> arm_for(const Record& record, double speed_mps) const;
 
   StoreLimits limits_;
   FleetPublisher& publisher_;
@@ -260,6 +346,10 @@ class FleetStore {
   ChangeNotifier& changes_;
   Now now_;
   FleetLog log_;
+  Flyer flyer_;
+  bool keep_last_kpi_ = false;
+  const std::atomic<std::uint64_t>* registrations_pending_ = nullptr;
+  std::atomic<std::uint64_t> early_count_{0};
 
   std::atomic<bool> accepting_{true};
   std::array<std::atomic<std::uint64_t>, kUavStates> state_counts_{};

@@ -24,6 +24,8 @@ const char* reason_code_name(std::uint16_t code) {
       return "internal_error";
     case msg::REASON_NOT_ALLOCATED:
       return "not_allocated";
+    case msg::REASON_RESUME_CONFLICT:
+      return "resume_conflict";
     default:
       return "?";
   }

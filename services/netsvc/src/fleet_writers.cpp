@@ -113,7 +113,8 @@ class FleetWriters::KpiMatches final : public fdds::DataWriterListener {
   std::function<void(const dds::WriterGuid&, bool)> callback_;
 };
 
-FleetWriters::FleetWriters(dds::Participant& participant, Counters& counters)
+FleetWriters::FleetWriters(dds::Participant& participant, Counters& counters,
+                           const std::string& speaker_tag)
     : participant_(participant),
       counters_(counters),
       kpi_matches_(std::make_unique<KpiMatches>(dds::kLinkKpiTopic, false)),
@@ -123,7 +124,12 @@ FleetWriters::FleetWriters(dds::Participant& participant, Counters& counters)
             return write_batch(b, round, std::move(kpis));
           },
           [this](const BatchKey& b) { dispose_batch(b); }, msg::MAX_BATCH_UAVS) {
-  status_ = &participant_.create_writer(dds::TopicId::registration_status, writer_options());
+  dds::WriterOptions status_options = writer_options();
+  status_options.edit_qos = [&speaker_tag](fdds::DataWriterQos& qos) {
+    qos.user_data().data_vec(
+        std::vector<eprosima::fastrtps::rtps::octet>(speaker_tag.begin(), speaker_tag.end()));
+  };
+  status_ = &participant_.create_writer(dds::TopicId::registration_status, status_options);
   try {
     dds::WriterOptions kpi_options = writer_options();
     kpi_options.listener = kpi_matches_.get();

@@ -24,8 +24,10 @@ namespace skylink::netsvc {
 
 class FleetWriters final : public FleetPublisher {
  public:
-  // Throws std::runtime_error when a writer cannot be created.
-  FleetWriters(dds::Participant& participant, Counters& counters);
+  // Throws std::runtime_error when a writer cannot be created. `speaker_tag` goes into the
+  // registration_status writer's USER_DATA: the services of one shard find the one that
+  // speaks for it (shard_speakers.hpp).
+  FleetWriters(dds::Participant& participant, Counters& counters, const std::string& speaker_tag);
   ~FleetWriters() override;
   FleetWriters(const FleetWriters&) = delete;
   FleetWriters& operator=(const FleetWriters&) = delete;

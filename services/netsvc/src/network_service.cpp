@@ -1,6 +1,7 @@
 #include "skylink/netsvc/network_service.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <mutex>
 #include <stdexcept>
 
@@ -14,6 +15,7 @@
 #include "registration_desk.hpp"
 #include "segment_flight.hpp"
 #include "service_metrics.hpp"
+#include "shard_speakers.hpp"
 #include "skylink/batchPubSubTypes.h"
 #include "skylink/commandPubSubTypes.h"
 #include "skylink/config/load_scenario.hpp"
@@ -54,20 +56,33 @@ Clock::duration expiry_interval(const ServiceConfig& c) {
 // The store's publisher for the whole life of the service: the writers while configured. The
 // store and the KPI hold outlive the writers, so that stats() and uav_state() can be called
 // at any time; nothing publishes once the writers are gone (the threads are stopped).
+// A silent standby has no writers: what it decides goes nowhere, and no KPI is held for a
+// reader (there is nothing to hold for).
 class WritersOutlet final : public FleetPublisher {
  public:
   bool publish(const FleetEvent& event) override {
-    return writers != nullptr && writers->publish(event);
+    FleetWriters* w = writers.load(std::memory_order_acquire);
+    return w != nullptr && w->publish(event);
   }
   bool kpi_reader_of(const dds::WriterGuid& participant, bool batched) const override {
-    return writers != nullptr && writers->kpi_reader_of(participant, batched);
+    FleetWriters* w = writers.load(std::memory_order_acquire);
+    return w == nullptr || w->kpi_reader_of(participant, batched);
   }
   void expect_batch_kpis(const BatchKey& batch, std::size_t commands) override {
-    if (writers != nullptr) writers->expect_batch_kpis(batch, commands);
+    FleetWriters* w = writers.load(std::memory_order_acquire);
+    if (w != nullptr) w->expect_batch_kpis(batch, commands);
   }
 
-  FleetWriters* writers = nullptr;  // set by configure() and shutdown(), with no thread running
+  // Set by configure() (a primary) or a standby's takeover, cleared by shutdown() with no
+  // thread running.
+  std::atomic<FleetWriters*> writers{nullptr};
 };
+
+// A standby takes over no earlier than this after activate: discovery has shown it the
+// speaker of its shard by then, if there is one (Fast DDS announces a new participant five
+// times at 100 ms).
+constexpr auto kStandbyGrace = std::chrono::seconds(2);
+constexpr auto kTakeoverCheck = std::chrono::milliseconds(50);
 
 // With DDS Security the uav_id allocation binds ids to certificate subjects, which a
 // participant's GUID prefix carries (dds::prefix_from_subject). The service's own prefix
@@ -118,19 +133,34 @@ struct NetworkService::Impl {
 
   void on_registration(const msg::Registration& sample, const dds::WriterGuid& writer,
                        Clock::time_point) {
-    if (!registration_thread.post(
-            [this, sample, writer](SamplerCache&) { desk->handle(sample, writer); })) {
+    // A standby follows per-UAV flights only: batched commands are not kept, so a batched
+    // flight starts again from segment 0 at a new service (docs/dds.md, "Hot standby").
+    if (sample.batch_id() != 0 && !speaking.load()) {
+      logger(kRegistryLog)
+          ->debug("uav={}: batched registration; a standby does not follow it", sample.uav_id());
+      return;
+    }
+    ++registrations_pending;
+    if (!registration_thread.post([this, sample, writer](SamplerCache&) {
+          desk->handle(sample, writer);
+          --registrations_pending;
+        })) {
+      --registrations_pending;
       logger(kRegistryLog)
           ->warn("uav={}: registration dropped: the service is stopping", sample.uav_id());
     }
   }
 
   void on_command(const msg::SpeedCommand& command, const dds::WriterGuid& writer,
-                  Clock::time_point received) {
+                  Clock::time_point received, double written_s) {
     Counters::bump(counters.commands_received);
-    const CommandRequest request{
-        command.uav_id(), command.segment_index(), command.speed_mps(), writer, received,
-        std::nullopt};
+    const CommandRequest request{command.uav_id(),
+                                 command.segment_index(),
+                                 command.speed_mps(),
+                                 writer,
+                                 received,
+                                 std::nullopt,
+                                 written_s};
     FleetStore::CommandOutcome outcome = store.accept_command(request);
     if (auto* ticket = std::get_if<SegmentTicket>(&outcome)) fly(*ticket);
     changes.notify();
@@ -159,6 +189,60 @@ struct NetworkService::Impl {
     for (const auto& outcome : outcomes) {
       if (const auto* ticket = std::get_if<SegmentTicket>(&outcome)) fly(*ticket);
     }
+    changes.notify();
+  }
+
+  std::string speaker_tag() const {
+    return netsvc::speaker_tag(config.service.partition, config.service.shard_uav_ids);
+  }
+
+  // The service's writers: a primary's at configure, a standby's at its takeover. KPIs held
+  // until an agent's reader matched are released on the timer thread, never on the DDS
+  // thread that reports the match. When the timer does not run (inactive, or deactivating),
+  // nothing is held or deactivate() releases it.
+  void create_writers() {
+    writers = std::make_unique<FleetWriters>(*participant, counters, speaker_tag());
+    writers->on_new_kpi_participant([this](const dds::WriterGuid& reader, bool batched) {
+      timer.schedule(Clock::now(), [this, reader, batched] { flight->release(reader, batched); });
+    });
+    // A batch's flush bound runs on the timer thread; when the timer does not run, the
+    // batcher writes at once.
+    writers->set_batch_schedule([this](Clock::time_point due, std::function<void()> task) {
+      return timer.schedule(due, std::move(task));
+    });
+    outlet.writers.store(writers.get(), std::memory_order_release);
+    speaking = true;
+  }
+
+  // A standby, on the timer thread: takes the shard's flights over once no other service
+  // speaks for it, then writes the last KPIs as the agents' readers match the new writer.
+  void check_takeover() {
+    if (speaking.load()) {
+      if (!kpis_to_reassert) return;
+      const std::size_t left = store.reassert_kpis(
+          [this](const dds::WriterGuid& owner) { return writers->kpi_reader_of(owner, false); });
+      kpis_to_reassert = left > 0 && Clock::now() < reassert_until;
+      if (left > 0 && !kpis_to_reassert) {
+        logger(kNetsvcLog)
+            ->warn(
+                "takeover: {} agents' KPI readers did not match within {} s; their last "
+                "KPIs are not written again",
+                left, config.service.command_deadline_s);
+      }
+      return;
+    }
+    if (Clock::now() - active_since < kStandbyGrace || speakers->count() > 0) return;
+    const auto started = Clock::now();
+    create_writers();
+    const std::size_t flights = store.reassert_statuses();
+    kpis_to_reassert = flights > 0;
+    reassert_until = Clock::now() + seconds(config.service.command_deadline_s);
+    logger(kNetsvcLog)
+        ->warn(
+            "takeover: no other service speaks for shard '{}'; this standby now flies its {} "
+            "live flights ({:.1f} ms)",
+            config.service.shard_uav_ids.empty() ? "all" : config.service.shard_uav_ids, flights,
+            std::chrono::duration<double, std::milli>(Clock::now() - started).count());
     changes.notify();
   }
 
@@ -272,18 +356,27 @@ struct NetworkService::Impl {
   KpiClock kpi_clock;  // realtime: the KPIs at their due time
   WorkerPool workers;
   WorkerPool registration_thread;
+  // Hot standby (service.role): whether this service writes; a standby does from its takeover.
+  std::atomic<bool> speaking{false};
+  std::unique_ptr<ShardSpeakers> speakers;  // standby: the shard's other speakers
+  Clock::time_point active_since;
+  bool kpis_to_reassert = false;  // timer thread
+  Clock::time_point reassert_until;
+  // Registrations posted to registration_thread and not yet handled (FleetStore keeps early
+  // commands while there are any).
+  std::atomic<std::uint64_t> registrations_pending{0};
   SampleListener<msg::Registration> registration_listener{
       dds::kRegistrationTopic, [this](const msg::Registration& s, const dds::WriterGuid& w,
-                                      Clock::time_point t) { on_registration(s, w, t); }};
+                                      Clock::time_point t, double) { on_registration(s, w, t); }};
   SampleListener<msg::SpeedCommand> command_listener{
-      dds::kSpeedCommandTopic, [this](const msg::SpeedCommand& c, const dds::WriterGuid& w,
-                                      Clock::time_point t) { on_command(c, w, t); }};
+      dds::kSpeedCommandTopic,
+      [this](const msg::SpeedCommand& c, const dds::WriterGuid& w, Clock::time_point t,
+             double written_s) { on_command(c, w, t, written_s); }};
   fdds::DataReader* registration_reader = nullptr;  // owned by participant
   SampleListener<msg::SpeedCommandBatch> command_batch_listener{
       dds::kSpeedCommandBatchTopic,
-      [this](const msg::SpeedCommandBatch& b, const dds::WriterGuid& w, Clock::time_point t) {
-        on_command_batch(b, w, t);
-      }};
+      [this](const msg::SpeedCommandBatch& b, const dds::WriterGuid& w, Clock::time_point t,
+             double) { on_command_batch(b, w, t); }};
   fdds::DataReader* command_reader = nullptr;        // owned by participant
   fdds::DataReader* command_batch_reader = nullptr;  // owned by participant
 
@@ -335,11 +428,17 @@ void NetworkService::configure() {
       s.participants.update(event);
     };
     participant_config.security = service.security;
+    if (service.role == ServiceRole::standby) {
+      s.speakers = std::make_unique<ShardSpeakers>(s.speaker_tag());
+      participant_config.on_endpoint = [&s](const dds::EndpointEvent& event) {
+        s.speakers->on_endpoint(event);
+      };
+    }
     s.participant = std::make_unique<dds::Participant>(participant_config);
     if (service.security.enabled) {
       bind_identities_to_certificates(service, *s.participant, s.participants);
     }
-    s.writers = std::make_unique<FleetWriters>(*s.participant, s.counters);
+    s.store.set_keep_last_kpi(service.role == ServiceRole::standby);
     StoreLimits limits;
     limits.max_uavs = service.max_uavs;
     limits.max_uavs_per_participant = service.max_uavs_per_participant;
@@ -347,18 +446,9 @@ void NetworkService::configure() {
     limits.command_deadline = seconds(service.command_deadline_s);
     limits.linger = seconds(service.done_linger_s);
     s.store.set_limits(limits);
-    s.outlet.writers = s.writers.get();
-    // KPIs held until an agent's reader matched are released on the timer thread, never on
-    // the DDS thread that reports the match. When the timer does not run (inactive, or
-    // deactivating), nothing is held or deactivate() releases it.
-    s.writers->on_new_kpi_participant([&s](const dds::WriterGuid& reader, bool batched) {
-      s.timer.schedule(Clock::now(), [&s, reader, batched] { s.flight->release(reader, batched); });
-    });
-    // A batch's flush bound runs on the timer thread; when the timer does not run, the
-    // batcher writes at once.
-    s.writers->set_batch_schedule([&s](Clock::time_point due, std::function<void()> task) {
-      return s.timer.schedule(due, std::move(task));
-    });
+    s.store.set_registrations_pending(&s.registrations_pending);
+    s.store.set_flyer([&s](const SegmentTicket& ticket) { s.fly(ticket); });
+    if (service.role == ServiceRole::primary) s.create_writers();
     s.desk =
         std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters, registration,
                                            UavIdOwners(service.uav_id_owners), &s.participants);
@@ -376,17 +466,25 @@ void NetworkService::configure() {
     s.desk.reset();
     s.outlet.writers = nullptr;
     s.writers.reset();
+    s.speaking = false;
     s.participant.reset();
+    s.speakers.reset();
     s.served_world.reset();
     s.worlds.reset();
     throw;
   }
   s.lifecycle = Lifecycle::inactive;
   auto log = logger(kNetsvcLog);
-  log->info("configured: domain={} partition='{}' qos={} clock={} workers={} max_uavs={}",
+  log->info("configured: domain={} partition='{}' qos={} clock={} workers={} max_uavs={} role={}",
             service.domain_id, service.partition,
             service.qos_file.empty() ? "embedded" : service.qos_file, clock_name(service.clock),
-            effective_worker_threads(service), service.max_uavs);
+            effective_worker_threads(service), service.max_uavs, role_name(service.role));
+  if (service.role == ServiceRole::standby) {
+    log->info(
+        "standby: following shard '{}' silently; taking it over when no other service speaks "
+        "for it",
+        service.shard_uav_ids.empty() ? "all" : service.shard_uav_ids);
+  }
   if (service.security.enabled) {
     const dds::SecurityIdentity& id = s.participant->security_identity();
     log->info("security: on, identity {} (certificate valid until {}), governance {}", id.subject,
@@ -419,6 +517,9 @@ void NetworkService::activate() {
         kWorkerLog);
   }
   s.timer.every(expiry_interval(service), [&s] { s.pop_due(); });
+  s.active_since = Clock::now();
+  if (service.role == ServiceRole::standby)
+    s.timer.every(kTakeoverCheck, [&s] { s.check_takeover(); });
   if (service.summary_period_s > 0.0) {
     s.timer.every(seconds(service.summary_period_s), [&s] { s.log_summary(); });
   }
@@ -467,10 +568,10 @@ void NetworkService::deactivate() {
   s.registration_thread.stop();  // queued registrations are answered REASON_SHUTTING_DOWN
   s.kpi_clock.stop();
   s.timer.stop();
-  s.writers->flush_batches();
+  if (s.writers) s.writers->flush_batches();
   s.log_summary();
   s.store.dispose_all();
-  s.writers->wait_acknowledged(kAckTimeout);
+  if (s.writers) s.writers->wait_acknowledged(kAckTimeout);
   s.lifecycle = Lifecycle::inactive;
   log->info("inactive: every instance disposed");
 }
@@ -486,7 +587,9 @@ void NetworkService::shutdown() {
   s.desk.reset();
   s.outlet.writers = nullptr;
   s.writers.reset();
+  s.speaking = false;
   s.participant.reset();
+  s.speakers.reset();
   s.served_world.reset();
   s.worlds.reset();
   s.lifecycle = Lifecycle::finalized;

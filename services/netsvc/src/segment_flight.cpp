@@ -1,5 +1,6 @@
 #include "segment_flight.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -41,10 +42,22 @@ void SegmentFlight::fly(SegmentTicket ticket, SamplerCache& samplers) {
     store_.fail_segment(t, e.what());
     return;
   }
-  if (config_.clock == ClockMode::realtime) {
-    const auto delay =
-        std::chrono::duration<double>(due.flown.segment.duration_s * config_.time_scale);
-    const auto at = t.received + std::chrono::duration_cast<Clock::duration>(delay);
+  // Realtime: the KPI at the segment's end. A segment of a kept history (a resumed flight)
+  // ended duration_s after the agent wrote its command, whatever service flew it then: its
+  // KPI comes then, or at once if that is past (late). One whose next command is kept
+  // already is not waited for: the agent had its KPI.
+  if (config_.clock == ClockMode::realtime && !store_.next_command_kept(t)) {
+    const double delay_s = due.flown.segment.duration_s * config_.time_scale;
+    const auto after = [](double s) {
+      return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+    };
+    Clock::time_point at = t.received + after(delay_s);
+    if (t.kept) {
+      const double system_now_s =
+          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+              .count();
+      at = Clock::now() + after(std::max(0.0, t.written_s + delay_s - system_now_s));
+    }
     if (kpi_clock_.push(at, due)) return;
     // The KPI clock is flushing (deactivate): the segment is completed now.
   }

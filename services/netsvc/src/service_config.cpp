@@ -25,6 +25,7 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "shard_uav_ids",
                                      "udp_only",
                                      "clock",
+                                     "role",
                                      "time_scale",
                                      "command_deadline_s",
                                      "done_linger_s",
@@ -212,6 +213,16 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     } else {
       errors.push_back({field(key), text, "lockstep or realtime"});
     }
+  } else if (key == "role") {
+    std::string text;
+    if (!read_scalar(node, key, "primary or standby", text, errors)) return;
+    if (text == "primary") {
+      c.role = ServiceRole::primary;
+    } else if (text == "standby") {
+      c.role = ServiceRole::standby;
+    } else {
+      errors.push_back({field(key), text, "primary or standby"});
+    }
   } else if (key == "time_scale") {
     read_scalar(node, key, "a number", c.time_scale, errors);
   } else if (key == "command_deadline_s") {
@@ -261,6 +272,10 @@ void check_range(const std::string& key, double value, double lo, double hi, boo
 }
 
 }  // namespace
+
+const char* role_name(ServiceRole role) {
+  return role == ServiceRole::primary ? "primary" : "standby";
+}
 
 const char* clock_name(ClockMode clock) {
   return clock == ClockMode::lockstep ? "lockstep" : "realtime";
@@ -421,6 +436,7 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::Key << "shard_uav_ids" << YAML::Value << YAML::DoubleQuoted << c.shard_uav_ids;
   out << YAML::Key << "udp_only" << YAML::Value << c.udp_only;
   out << YAML::Key << "clock" << YAML::Value << clock_name(c.clock);
+  out << YAML::Key << "role" << YAML::Value << role_name(c.role);
   out << YAML::Key << "time_scale" << YAML::Value << fmt::format("{}", c.time_scale);
   out << YAML::Key << "command_deadline_s" << YAML::Value
       << fmt::format("{}", c.command_deadline_s);

@@ -90,6 +90,14 @@ class ServiceMetrics::StatsCollectable final : public prometheus::Collectable {
                "LinkKpis published (per-UAV samples and batch entries)", MetricType::Counter);
     add(kpis, d(s.kpis_published));
     out.push_back(std::move(kpis));
+    MetricFamily resumed =
+        family("skylink_resume_total",
+               "Resumed flights: commands flown from a kept history, and KPIs not written because "
+               "the agent's next command was already there",
+               MetricType::Counter);
+    add(resumed, d(s.commands_replayed), {{"what", "commands_replayed"}});
+    add(resumed, d(s.kpis_superseded), {{"what", "kpis_superseded"}});
+    out.push_back(std::move(resumed));
     MetricFamily batches =
         family("skylink_batches_total", "Batch samples, by direction", MetricType::Counter);
     add(batches, d(s.command_batches_received), {{"direction", "in"}});

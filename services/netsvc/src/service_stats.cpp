@@ -72,6 +72,8 @@ std::string format_summary(const ServiceStats& now, const ServiceStats& previous
       fmt::format(" registrations accepted={} rejected={}", now.registrations_accepted, rejected);
   line +=
       fmt::format(" batches in={} out={}", now.command_batches_received, now.kpi_batches_published);
+  line +=
+      fmt::format(" resumed replayed={} superseded={}", now.commands_replayed, now.kpis_superseded);
   line += " dropped";
   for (std::size_t r = 0; r < kDropReasons; ++r) {
     line += fmt::format(" {}={}", drop_reason_name(static_cast<DropReason>(r)),

@@ -52,6 +52,7 @@ struct EndpointEvent {
   std::vector<std::string> partitions;  // empty: the default partition
   bool writer = true;                   // false: a reader
   bool present = true;
+  std::string user_data;  // the endpoint's USER_DATA QoS, as text ("" if none)
 };
 
 struct ParticipantConfig {

@@ -68,6 +68,9 @@ struct FleetCounters {
   std::uint64_t kpi_impostor = 0;     // KPIs from other than the service that accepted the UAV
   std::uint64_t restarts_held = 0;    // acceptances from a second service, held while the first
                                       // one's status writer is still matched
+  std::uint64_t resumes = 0;          // flights a new service took over (resumed or restarted)
+  std::uint64_t kpis_held_for_resume = 0;  // impostor KPIs held in case their participant's
+                                           // acceptance is taken (a restarted service)
   // Batched delivery (kpi_samples above counts the KPIs in the batches):
   std::uint64_t kpi_batches = 0;          // valid LinkKpiBatch samples of this process's batch
   std::uint64_t kpi_batches_foreign = 0;  // ... of another participant's batch of the same id
@@ -83,6 +86,11 @@ struct UavResult {
   std::size_t segments_planned = 0;
   double flight_wall_s = 0.0;
   bool accepted = false;  // the service accepted the registration at least once
+  // The longest wait for a KPI (since the previous one, or the acceptance) and the segment
+  // whose KPI ended it; the number of new services that took the flight over.
+  double longest_kpi_gap_s = 0.0;
+  std::uint32_t longest_gap_segment = 0;
+  std::uint32_t resumes = 0;
 };
 
 struct FleetOutcome {

@@ -83,6 +83,11 @@ class UavAgent {
   // Starts the mission again from segment 0 with a fresh policy and no records: the service
   // lost the UAV (it restarted) and accepted its registration again. Returns segment 0's command.
   std::optional<SpeedChoice> restart(const msg::RegistrationStatus& status);
+  // Goes on where the flight is: a new service accepted the registration and flies the
+  // commands already given again (they are in the speed_command writer's history), so the
+  // KPI of the commanded segment will come. False (and failed) if the new service's echo
+  // differs from the registration.
+  bool resume(const msg::RegistrationStatus& status);
 
   // The KPI of the commanded segment (protocol step 5).
   KpiOutcome on_kpi(const msg::LinkKpi& kpi);

@@ -23,6 +23,7 @@ struct CommandLine {
   std::optional<std::string> partition;
   std::optional<std::string> shard_uav_ids;
   bool udp_only = false;
+  bool standby = false;
   std::optional<std::string> clock;
   std::optional<double> time_scale;
   std::optional<double> command_deadline_s;

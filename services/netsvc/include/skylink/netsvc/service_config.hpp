@@ -25,6 +25,14 @@ enum class ClockMode : std::uint8_t { lockstep, realtime };
 
 const char* clock_name(ClockMode clock);
 
+// primary: speaks for its shard (statuses and KPIs) from the start.
+// standby: follows every registration and command of its shard and flies the same missions
+// without writing, until no other service speaks for the shard (the primary's participant
+// lease ran out); then it takes the flights over (docs/dds.md, "Hot standby").
+enum class ServiceRole : std::uint8_t { primary, standby };
+
+const char* role_name(ServiceRole role);
+
 // 10^7 vertices, ~400 MB of trajectories: 26 times a full fleet (max_uavs) of the paper's
 // missions (38 vertices each).
 inline constexpr std::uint64_t kDefaultMaxLivePathVertices = 10'000'000;
@@ -38,6 +46,7 @@ struct ServiceConfig {
   std::string shard_uav_ids;
   bool udp_only = false;  // UDPv4 only, no shared memory (hosts in network namespaces)
   ClockMode clock = ClockMode::lockstep;
+  ServiceRole role = ServiceRole::primary;
   double time_scale = 1.0;           // realtime: wall seconds per simulated second
   double command_deadline_s = 10.0;  // a live UAV with no valid command this long expires
   double done_linger_s = 5.0;        // finished UAVs keep their instances this long

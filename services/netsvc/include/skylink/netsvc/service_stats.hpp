@@ -45,7 +45,7 @@ inline constexpr std::size_t kDropReasons = 9;
 const char* drop_reason_name(DropReason reason);
 
 inline constexpr std::size_t kReasonCodes =
-    9;  // RegistrationStatus REASON_OK .. REASON_NOT_ALLOCATED
+    10;  // RegistrationStatus REASON_OK .. REASON_RESUME_CONFLICT
 
 struct ServiceStats {
   std::array<std::uint64_t, kUavStates> uavs{};  // UAVs the service holds now, by state
@@ -58,7 +58,11 @@ struct ServiceStats {
   std::uint64_t commands_received = 0;
   std::uint64_t commands_accepted = 0;
   std::array<std::uint64_t, kDropReasons> commands_dropped{};
-  std::uint64_t kpis_published = 0;            // per-UAV samples, and entries of batch samples
+  std::uint64_t kpis_published = 0;  // per-UAV samples, and entries of batch samples
+  // Resume: commands flown from a kept history (after the segment in flight, or come before
+  // the registration), and KPIs not written because the owner's next command was here.
+  std::uint64_t commands_replayed = 0;
+  std::uint64_t kpis_superseded = 0;
   std::uint64_t command_batches_received = 0;  // valid SpeedCommandBatch samples
   std::uint64_t kpi_batches_published = 0;     // LinkKpiBatch samples written
   // Rejections not written: the registering participant held its maximum of answers that are
@@ -89,14 +93,15 @@ struct LatencySummary {
 // The periodic one-line summary:
 //   "uavs registered=.. flying=.. done=.. failed=.. expired=.. (since start: done=..
 //    expired=.. failed=..) kpi/s=.. cmd/s=.. loop_p50_ms=.. loop_p99_ms=.. loops=..
-//    registrations accepted=.. rejected=.. batches in=.. out=.. dropped unknown=.. done=..
-//    wrong_segment=.. bad_speed=..
+//    registrations accepted=.. rejected=.. batches in=.. out=.. resumed replayed=..
+//    superseded=.. dropped unknown=.. done=.. wrong_segment=.. bad_speed=..
 //    wrong_writer=.. shutting_down=.. batch_duplicate=.. batch_bound=.. wrong_batch=.."
 // UAVs by state are those the service holds now (finished ones until their linger ends).
 // Rates and latencies are over the period (`period_s`, deltas `previous` -> `now`); drop
 // counts, registrations (accepted: new missions; rejected: statuses with accepted = false,
 // expiries included, as skylink_rejections_total) and batch sample counts (in:
-// SpeedCommandBatch taken, out: LinkKpiBatch written) are totals since start.
+// SpeedCommandBatch taken, out: LinkKpiBatch written) and the resume counts
+// (commands_replayed, kpis_superseded) are totals since start.
 std::string format_summary(const ServiceStats& now, const ServiceStats& previous, double period_s,
                            const LatencySummary& latency);
 
