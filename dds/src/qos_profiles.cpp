@@ -118,6 +118,19 @@ fdds::DataWriterQos writer_qos(fdds::Publisher& publisher, TopicId id,
   const std::string profile = writer_profile(id);
   check_ok(publisher.get_datawriter_qos_from_profile(profile, qos),
            "DataWriter QoS profile '" + profile + "'");
+  if (overrides.command_history && id == TopicId::speed_command) {
+    const std::int32_t depth = *overrides.command_history;
+    if (depth < 1) {
+      throw std::runtime_error("QoS override command_history must be positive, got " +
+                               std::to_string(depth));
+    }
+    qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = depth;
+    qos.resource_limits().max_samples_per_instance = depth;
+    const std::int32_t instances = qos.resource_limits().max_instances;
+    qos.resource_limits().max_samples = instances > 0 ? instances * depth : 0;
+  }
   if (overrides.fleet_size) {
     apply_fleet_size(qos.resource_limits(), qos.history(), *overrides.fleet_size);
   }
@@ -153,6 +166,14 @@ fdds::DataReaderQos reader_qos(fdds::Subscriber& subscriber, TopicId id,
   const std::string profile = reader_profile(id) + (variant.empty() ? "" : "_" + variant);
   check_ok(subscriber.get_datareader_qos_from_profile(profile, qos),
            "DataReader QoS profile '" + profile + "'");
+  if (overrides.command_history && id == TopicId::speed_command) {
+    qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    if (qos.history().kind == fdds::KEEP_LAST_HISTORY_QOS) qos.history().depth = kResumeReaderDepth;
+    qos.resource_limits().max_samples_per_instance = kResumeReaderDepth;
+    if (qos.resource_limits().max_samples > 0) {
+      qos.resource_limits().max_samples = qos.resource_limits().max_instances * kResumeReaderDepth;
+    }
+  }
   if (overrides.fleet_size) {
     apply_fleet_size(qos.resource_limits(), qos.history(), *overrides.fleet_size);
   }

@@ -44,6 +44,14 @@ service:
   #          Flag: --standby. docs/dds.md "Hot standby".
   role: primary
 
+  # true: the speed_command reader asks for the agents' kept command histories
+  #       (TRANSIENT_LOCAL), so a restarted service, or a standby that starts late, flies
+  #       every live flight again to where it is instead of losing it. The agents must keep
+  #       their commands (skylink-agent --keep-commands): a VOLATILE command writer does not
+  #       match this reader. Off by default: it costs throughput at 10,000 UAVs
+  #       (docs/performance.md). Flag: --resume. docs/dds.md "When the service restarts".
+  resume: false
+
   # realtime only: wall seconds per simulated second; 1 = real time, 0.1 = ten times faster.
   # Allowed (0, 1e6]. Flag: --time-scale.
   time_scale: 1.0

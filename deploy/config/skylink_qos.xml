@@ -286,12 +286,7 @@
 
     <!-- ================================================================================
          skylink/speed_command: agent -> service, one sample per UAV and segment: hot path.
-         RELIABLE + KEEP_LAST and a SYNCHRONOUS writer, as for link_kpi; TRANSIENT_LOCAL with
-         a depth of the mission's segments: the writer keeps each flight's command history,
-         and a restarted (or standby) service receives it and flies the flight again to
-         where it stopped (docs/dds.md, "When the service restarts"). 200 is the default
-         mission's segment count; skylink-agent sets the depth to its missions' segments. A
-         flight longer than the depth cannot be resumed (REASON_RESUME_CONFLICT). Write
+         RELIABLE + VOLATILE + KEEP_LAST and a SYNCHRONOUS writer, as for link_kpi. Write
          from a thread of your own, not from inside a listener: skylink-agent queues its
          commands for one sender thread. A synchronous write inside the KPI listener stalled
          whole agent processes for seconds at 1000 UAVs, and an ASYNCHRONOUS writer's
@@ -306,12 +301,12 @@
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>200</depth>
+          <depth>4</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>2000000</max_samples>
+          <max_samples>40000</max_samples>
           <max_instances>10000</max_instances>
-          <max_samples_per_instance>200</max_samples_per_instance>
+          <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>1000</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -320,7 +315,7 @@
           <kind>RELIABLE</kind>
         </reliability>
         <durability>
-          <kind>TRANSIENT_LOCAL</kind>
+          <kind>VOLATILE</kind>
         </durability>
         <publishMode>
           <kind>SYNCHRONOUS</kind>
@@ -360,7 +355,7 @@
           <kind>RELIABLE</kind>
         </reliability>
         <durability>
-          <kind>TRANSIENT_LOCAL</kind>
+          <kind>VOLATILE</kind>
         </durability>
       </qos>
     </data_reader>
@@ -511,10 +506,7 @@
          UAV's samples: its readers cannot be sized for its own share and have no instance or
          sample bound (0 = unlimited; the fleet-size override leaves an unlimited profile
          unlimited). Samples per instance stay bounded. KEEP_LAST for commands here: KEEP_ALL
-         filled the instances with the other shards' commands and rejected thousands. Depth
-         256 and TRANSIENT_LOCAL: a restarted shard receives each flight's command history
-         (up to 200 commands for the default mission) in one burst, and KEEP_LAST 8 would
-         lose its beginning before the service takes it.
+         filled the instances with the other shards' commands and rejected thousands.
          ================================================================================ -->
     <!-- KEEP_LAST 4 (not the plain reader's KEEP_ALL 4): a shard's KEEP_ALL reader rejected
          samples, as for commands below. Four registrations of one uav_id still fit before the
@@ -547,12 +539,12 @@
       <topic>
         <historyQos>
           <kind>KEEP_LAST</kind>
-          <depth>256</depth>
+          <depth>8</depth>
         </historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples>
           <max_instances>0</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>8</max_samples_per_instance>
           <allocated_samples>1000</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -561,7 +553,7 @@
           <kind>RELIABLE</kind>
         </reliability>
         <durability>
-          <kind>TRANSIENT_LOCAL</kind>
+          <kind>VOLATILE</kind>
         </durability>
       </qos>
     </data_reader>

@@ -217,8 +217,12 @@ void FakeService::on_command(fdds::DataReader& reader) {
         uav.mission = std::make_unique<Mission>(world_.make_mission(uav.plan));
         uav.sampler = world_.make_exact_sampler();
         accepted_again = uav.accepted;
-        for (const std::size_t arm : uav.arms) uav.mission->fly_segment(arm, *uav.sampler);
-        fly = true;
+        if (rules_.resume) {
+          for (const std::size_t arm : uav.arms) uav.mission->fly_segment(arm, *uav.sampler);
+          fly = true;
+        } else {
+          uav.arms.clear();
+        }
       } else {
         fly = true;
       }

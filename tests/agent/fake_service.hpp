@@ -28,11 +28,13 @@ struct FakeServiceRules {
   std::map<std::uint32_t, std::uint32_t> expire_at;  // uav -> segment: EXPIRED on its command
   std::set<std::uint32_t> silent;                    // accepted; commands never answered
   // uav -> segment: on its command the service "restarts" for that UAV: it disposes the UAV's
-  // status and KPI instances (no EXPIRED), accepts the registration again with a fresh
-  // mission and flies the commands so far again, writing the KPI of that segment only, as a
-  // restarted service does with a TRANSIENT_LOCAL registration and command history. Once per
-  // UAV.
+  // status and KPI instances (no EXPIRED) and accepts the registration again with a fresh
+  // mission, as a restarted service does with a TRANSIENT_LOCAL registration. Once per UAV.
   std::map<std::uint32_t, std::uint32_t> restart_at;
+  // With restart_at: the restarted service resumes (service.resume, kept commands): it flies
+  // the commands so far again and then that segment, writing only its KPI. Else it waits
+  // for segment 0.
+  bool resume = false;
 };
 
 // The LinkKpi of a flown segment, as protocol step 4 defines it: serving cell at the end, the

@@ -136,7 +136,7 @@ TEST(FleetAgent, ExpiredStatusEndsTheUav) {
   EXPECT_EQ(expired.run.segments.size(), 2U);  // segments 0 and 1 flown
 }
 
-TEST(FleetAgent, AServiceThatLetsTheUavGoAndTakesItAgainResumesTheMission) {
+TEST(FleetAgent, AServiceThatLetsTheUavGoAndTakesItAgainRestartsTheMission) {
   const Scenario scenario = small_scenario();
   FakeServiceRules rules;
   rules.restart_at = {{2, 3}};  // UAV 2: instances disposed at segment 3, then accepted again
@@ -148,13 +148,36 @@ TEST(FleetAgent, AServiceThatLetsTheUavGoAndTakesItAgainResumesTheMission) {
   const FleetOutcome outcome = fleet.run();
 
   EXPECT_EQ(outcome.done, parse_uav_ids("1-2"));
-  // The flight goes on where it was (the service flew its commands again): one flight, the
-  // offline mission, and no command written twice.
+  // The second flight starts from segment 0 with a fresh policy: the offline mission again.
+  const auto results = fleet.results();
+  expect_equals_core(result_of(results, 2), scenario, "ucb");
+  expect_equals_core(result_of(results, 1), scenario, "ucb");
+  EXPECT_EQ(fleet.counters().commands, 6U + 4U + 6U);  // UAV 1, then UAV 2's two flights
+  EXPECT_EQ(service.commands_rejected(), 0U);
+}
+
+// With its commands kept (--keep-commands) the flight goes on where it was: the new service
+// flew the commands again.
+TEST(FleetAgent, WithKeptCommandsATakenOverFlightResumes) {
+  const Scenario scenario = small_scenario();
+  FakeServiceRules rules;
+  rules.restart_at = {{2, 3}};
+  rules.resume = true;
+  FakeService service(scenario, rules);
+  const AgentProfile profile = make_agent_profile(scenario, parse_policy_spec("ucb"));
+  FleetConfig config = fleet_config("1-2", 1);
+  config.participant.overrides.command_history = scenario.mission.segments;
+  FleetAgent fleet(profile, config);
+  ASSERT_TRUE(service.wait_for_agents(1, kDiscoveryTimeout));
+  fleet.start();
+  const FleetOutcome outcome = fleet.run();
+
+  EXPECT_EQ(outcome.done, parse_uav_ids("1-2"));
   const auto results = fleet.results();
   expect_equals_core(result_of(results, 2), scenario, "ucb");
   expect_equals_core(result_of(results, 1), scenario, "ucb");
   EXPECT_EQ(result_of(results, 2).resumes, 1U);
-  EXPECT_EQ(fleet.counters().commands, 6U + 6U);
+  EXPECT_EQ(fleet.counters().commands, 6U + 6U);  // no command written twice
   EXPECT_EQ(service.commands_rejected(), 0U);
 }
 

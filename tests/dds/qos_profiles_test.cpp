@@ -49,8 +49,8 @@ const ExpectedQos kExpected[] = {
      fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
-    {TopicId::speed_command, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 200, 8,
-     fdds::KEEP_ALL_HISTORY_QOS, fdds::SYNCHRONOUS_PUBLISH_MODE,
+    {TopicId::speed_command, fdds::VOLATILE_DURABILITY_QOS, 4, 8, fdds::KEEP_ALL_HISTORY_QOS,
+     fdds::SYNCHRONOUS_PUBLISH_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE,
      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE},
 };
@@ -176,8 +176,10 @@ TEST(QosOverridesTest, ShardReadersStayUnboundedUnderTheFleetSize) {
     EXPECT_EQ(r.resource_limits().max_instances, 0);
     EXPECT_EQ(r.resource_limits().max_samples, 0);
     EXPECT_EQ(r.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
-    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 256 : 4);
-    EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    EXPECT_EQ(r.history().depth, id == TopicId::speed_command ? 8 : 4);
+    EXPECT_EQ(r.durability().kind, id == TopicId::speed_command
+                                       ? fdds::VOLATILE_DURABILITY_QOS
+                                       : fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
     EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   }
   // The readers of the agents' side are still sized for the fleet; the service's plain
@@ -187,6 +189,36 @@ TEST(QosOverridesTest, ShardReadersStayUnboundedUnderTheFleetSize) {
   EXPECT_EQ(
       participant->create_reader(TopicId::speed_command).get_qos().resource_limits().max_instances,
       0);
+}
+
+// Resume (service.resume, skylink-agent --keep-commands): the agents' command writers keep a
+// flight's commands and the service's command readers, plain and shard, ask for them.
+TEST(QosOverridesTest, CommandHistoryKeepsEveryCommandOfAFlight) {
+  QosOverrides overrides;
+  overrides.command_history = 200;
+  overrides.fleet_size = 2'000;
+  auto participant = make_test_participant("qos", overrides);
+  const auto& w = participant->create_writer(TopicId::speed_command).get_qos();
+  EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_EQ(w.history().depth, 200);
+  EXPECT_EQ(w.resource_limits().max_samples_per_instance, 200);
+  EXPECT_EQ(w.resource_limits().max_samples, 2'000 * 200);
+  for (const std::string& variant : {std::string(), std::string(kShardVariant)}) {
+    SCOPED_TRACE(variant);
+    ReaderOptions options;
+    options.profile_variant = variant;
+    const auto& r = participant->create_reader(TopicId::speed_command, options).get_qos();
+    EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    EXPECT_EQ(r.resource_limits().max_samples_per_instance, kResumeReaderDepth);
+  }
+  // Other topics are untouched.
+  EXPECT_EQ(participant->create_writer(TopicId::link_kpi).get_qos().durability().kind,
+            fdds::VOLATILE_DURABILITY_QOS);
+  // Without the override, the profiles' VOLATILE commands.
+  auto plain = make_test_participant("qos");
+  EXPECT_EQ(plain->create_writer(TopicId::speed_command).get_qos().durability().kind,
+            fdds::VOLATILE_DURABILITY_QOS);
 }
 
 TEST(QosOverridesTest, NonPositiveFleetSizeIsRefused) {

@@ -472,10 +472,8 @@ const EndpointShape kKpiShape{fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DUR
 // listen: statuses heard from now on, none of those written before (volatile is enough).
 const EndpointShape kStatusListenShape{fdds::RELIABLE_RELIABILITY_QOS,
                                        fdds::VOLATILE_DURABILITY_QOS, kStatusReaderDepth};
-// TRANSIENT_LOCAL: the service's command reader asks for it (it receives a flight's command
-// history when it restarts), so a VOLATILE writer would not match it.
-const EndpointShape kCommandShape{fdds::RELIABLE_RELIABILITY_QOS,
-                                  fdds::TRANSIENT_LOCAL_DURABILITY_QOS, kKpiDepth};
+const EndpointShape kCommandShape{fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS,
+                                  kKpiDepth};
 
 // The Fast DDS 2.9 properties of the builtin security plugins, with the files of a
 // scripts/make-pki.sh folder: DIR/{identity_ca.pem, permissions_ca.pem, governance.p7s} and

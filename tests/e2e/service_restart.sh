@@ -26,12 +26,12 @@ set -euo pipefail
 source "$(dirname "$0")/e2e_lib.sh"
 e2e_init service_restart 20 "$1" "$2"
 
-service_flags=(--clock realtime --time-scale 0.02 --summary-period 1 --log-level trace)
+service_flags=(--clock realtime --time-scale 0.02 --summary-period 1 --log-level trace --resume)
 e2e_start_service netsvc-old "${service_flags[@]}"
 old=$E2E_LAST_PID
 old_log="$E2E_TMP/netsvc-old.log"
 # --timeout-s: the UAVs hear nothing between the kill and the new service's answer.
-e2e_start_agent agent 1-10 --seed-base 1 --timeout-s 90
+e2e_start_agent agent 1-10 --seed-base 1 --timeout-s 90 --keep-commands
 agent=$E2E_LAST_PID
 
 # In flight: the old service flew segment 1 of every UAV; none is done (40 segments).
@@ -48,7 +48,7 @@ e2e_start_service netsvc-new "${service_flags[@]}"
 new=$E2E_LAST_PID
 new_log="$E2E_TMP/netsvc-new.log"
 # The reference: the same 10 rd_seeds flown from the start by another agent process.
-e2e_start_agent reference 11-20 --seed-base 1 --timeout-s 60
+e2e_start_agent reference 11-20 --seed-base 1 --timeout-s 60 --keep-commands
 reference=$E2E_LAST_PID
 
 e2e_expect_exit "$agent" 120 0 "the agent"

@@ -15,14 +15,14 @@ set -euo pipefail
 source "$(dirname "$0")/e2e_lib.sh"
 e2e_init standby_takeover 23 "$1" "$2"
 
-service_flags=(--clock realtime --time-scale 0.02 --summary-period 1 --log-level trace)
+service_flags=(--clock realtime --time-scale 0.02 --summary-period 1 --log-level trace --resume)
 e2e_start_service primary "${service_flags[@]}"
 primary=$E2E_LAST_PID
 e2e_start_service standby "${service_flags[@]}" --standby
 standby=$E2E_LAST_PID
 grep -q 'standby: following shard' "$E2E_TMP/standby.log" || e2e_fail "the standby did not say so"
 
-e2e_start_agent agent 1-50 --seed-base 1 --timeout-s 90
+e2e_start_agent agent 1-50 --seed-base 1 --timeout-s 90 --keep-commands
 agent=$E2E_LAST_PID
 # The kill: once every UAV flew segment k, a random one of 1-4.
 k=$((1 + RANDOM % 4))
@@ -58,7 +58,7 @@ gap_s=$(grep -A 3 '"longest_kpi_gap"' "$E2E_TMP/agent/fleet.json" |
 awk -v g="$gap_s" 'BEGIN { exit !(g > 0) }' || e2e_fail "fleet.json: longest_kpi_gap.s=$gap_s"
 
 # The reference: the same 50 rd_seeds, undisturbed (the standby and the primary both run).
-e2e_start_agent reference 51-100 --seed-base 1 --timeout-s 60
+e2e_start_agent reference 51-100 --seed-base 1 --timeout-s 60 --keep-commands
 reference=$E2E_LAST_PID
 e2e_expect_exit "$reference" 120 0 "the reference agent"
 e2e_check_outputs "$E2E_TMP/reference" 51 100

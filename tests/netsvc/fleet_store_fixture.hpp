@@ -22,6 +22,7 @@ class FleetStoreTest : public ::testing::Test {
     limits.max_uavs = 4;
     limits.command_deadline = 10s;
     limits.linger = 5s;
+    limits.keep_early_commands = true;  // as with service.resume
     store.set_limits(limits);
     store.set_flyer([this](const SegmentTicket& ticket) { kept_tickets.push_back(ticket); });
   }

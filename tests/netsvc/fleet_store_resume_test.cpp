@@ -162,20 +162,28 @@ TEST_F(FleetStoreResumeTest, EarlyCommandsWaitWhileRegistrationsArePending) {
   std::atomic<std::uint64_t> pending{1};
   store.set_registrations_pending(&pending);
   EXPECT_TRUE(std::holds_alternative<CommandKept>(command(1, 0, 1.0)));
-  clock.advance(2s);
+  clock.advance(10s);
   store.expire_due(clock.now());
   EXPECT_EQ(stats().dropped(DropReason::unknown), 0u);  // a registration may be UAV 1's
   pending = 0;
-  clock.advance(2s);
+  clock.advance(10s);
   store.expire_due(clock.now());
   EXPECT_EQ(stats().dropped(DropReason::unknown), 1u);
   register_uav(1);
   EXPECT_TRUE(kept_tickets.empty());  // dropped: the flight starts with its own command
 }
 
+TEST_F(FleetStoreResumeTest, WithoutResumeACommandForAnUnknownUavIsDroppedAtOnce) {
+  StoreLimits limits;
+  limits.max_uavs = 4;
+  store.set_limits(limits);
+  EXPECT_EQ(dropped(command(1, 0, 1.0)), DropReason::unknown);
+}
+
 TEST_F(FleetStoreResumeTest, EarlyCommandsAreBounded) {
   StoreLimits limits;
   limits.max_uavs = 4;
+  limits.keep_early_commands = true;
   limits.max_early_commands = 3;
   limits.max_commands_ahead = 2;
   store.set_limits(limits);

@@ -96,7 +96,7 @@ TEST_F(FleetStoreTest, CommandsAreCheckedAgainstTheRecordAndTheFeasibleArms) {
   accept(1, 1, 3.0);
   store.set_accepting(false);
   EXPECT_EQ(dropped(command(1, 2, 1.0)), DropReason::shutting_down);
-  clock.advance(2s);  // StoreLimits::early_hold
+  clock.advance(10s);  // StoreLimits::early_hold
   store.expire_due(clock.now());
   const ServiceStats s = stats();
   EXPECT_EQ(s.dropped(DropReason::unknown), 1u);

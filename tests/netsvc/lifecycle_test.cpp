@@ -79,10 +79,12 @@ TEST(NetsvcLifecycle, AMetricsPortInUseFailsConfigureAndRollsBack) {
 
 TEST(NetsvcLifecycle, DeactivateDisposesAndReactivateServesAgain) {
   const Scenario scenario = small_scenario();
-  NetworkService service(test_config(scenario));
+  NetsvcConfig config = test_config(scenario);
+  config.service.resume = true;
+  NetworkService service(config);
   service.configure();
   service.activate();
-  TestAgent agent("agent");
+  TestAgent agent("agent", keep_commands());
   ASSERT_TRUE(agent.wait_matched());
   PilotSpec spec{scenario};
   spec.hold_before = 3;
@@ -105,8 +107,9 @@ TEST(NetsvcLifecycle, DeactivateDisposesAndReactivateServesAgain) {
 
 TEST(NetsvcLifecycle, RestartedServiceResumesTheLiveAgentsFlight) {
   const Scenario scenario = small_scenario();
-  const NetsvcConfig config = test_config(scenario);
-  TestAgent agent("agent");
+  NetsvcConfig config = test_config(scenario);
+  config.service.resume = true;
+  TestAgent agent("agent", keep_commands());
   PilotSpec spec{scenario};
   spec.hold_before = 2;
   const PolicySpec ucb = spec.policy;

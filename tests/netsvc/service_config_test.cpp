@@ -34,6 +34,7 @@ TEST(ServiceConfig, DefaultsAreValid) {
   EXPECT_EQ(c.domain_id, 0u);
   EXPECT_EQ(c.clock, ClockMode::lockstep);
   EXPECT_EQ(c.role, ServiceRole::primary);
+  EXPECT_FALSE(c.resume);
   EXPECT_EQ(c.command_deadline_s, 10.0);
   EXPECT_EQ(c.done_linger_s, 5.0);
   EXPECT_EQ(c.max_uavs, 10'000);
@@ -46,6 +47,30 @@ TEST(ServiceConfig, DefaultsAreValid) {
   EXPECT_GE(effective_worker_threads(c), 1);
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The standby's example (deploy/config/roles) follows the same shard as its primary's.
+TEST(ServiceConfig, StandbyExampleIsTheShardsStandby) {
+  const std::string roles = std::string(SKYLINK_SOURCE_DIR) + "/deploy/config/roles/";
+  const ServiceConfigLoad primary = parse_service_config_text(
+      file_text(roles + "shard-a.yaml"));  // parsed only: the security files are not here
+  const ServiceConfigLoad standby =
+      parse_service_config_text(file_text(roles + "shard-a-standby.yaml"));
+  ASSERT_TRUE(primary.errors.empty()) << format_errors(primary.errors);
+  ASSERT_TRUE(standby.errors.empty()) << format_errors(standby.errors);
+  EXPECT_EQ(primary.config.role, ServiceRole::primary);
+  EXPECT_EQ(standby.config.role, ServiceRole::standby);
+  EXPECT_EQ(standby.config.domain_id, primary.config.domain_id);
+  EXPECT_EQ(standby.config.partition, primary.config.partition);
+  EXPECT_EQ(standby.config.shard_uav_ids, primary.config.shard_uav_ids);
+  EXPECT_EQ(standby.config.udp_only, primary.config.udp_only);
+}
+
 TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
   const ServiceConfigLoad load =
       load_service_config_file(std::string(SKYLINK_SOURCE_DIR) + "/deploy/config/netsvc.yaml");
@@ -56,6 +81,8 @@ TEST(ServiceConfig, ExampleFileHoldsTheDefaults) {
   EXPECT_EQ(c.qos_file, d.qos_file);
   EXPECT_EQ(c.partition, d.partition);
   EXPECT_EQ(c.clock, d.clock);
+  EXPECT_EQ(c.role, d.role);
+  EXPECT_EQ(c.resume, d.resume);
   EXPECT_EQ(c.time_scale, d.time_scale);
   EXPECT_EQ(c.command_deadline_s, d.command_deadline_s);
   EXPECT_EQ(c.done_linger_s, d.done_linger_s);
@@ -139,6 +166,7 @@ service:
   udp_only: true
   clock: realtime
   role: standby
+  resume: true
   time_scale: 0.25
   command_deadline_s: 2.5
   done_linger_s: 0
@@ -162,6 +190,7 @@ service:
   EXPECT_TRUE(c.udp_only);
   EXPECT_EQ(c.clock, ClockMode::realtime);
   EXPECT_EQ(c.role, ServiceRole::standby);
+  EXPECT_TRUE(c.resume);
   EXPECT_EQ(c.time_scale, 0.25);
   EXPECT_EQ(c.command_deadline_s, 2.5);
   EXPECT_EQ(c.done_linger_s, 0.0);
@@ -451,9 +480,10 @@ TEST(CommandLine, FlagsOverrideTheServiceFile) {
   std::ofstream(file) << yaml;
   const NetsvcConfig config = resolve_config(
       parse({"--service-config", file, "--domain", "9", "--clock", "realtime", "--time-scale",
-             "0.5", "--max-uavs", "100", "--workers", "1", "--standby"}));
+             "0.5", "--max-uavs", "100", "--workers", "1", "--standby", "--resume"}));
   EXPECT_EQ(config.service.domain_id, 9u);
   EXPECT_EQ(config.service.role, ServiceRole::standby);
+  EXPECT_TRUE(config.service.resume);
   EXPECT_EQ(config.service.clock, ClockMode::realtime);
   EXPECT_EQ(config.service.time_scale, 0.5);
   EXPECT_EQ(config.service.max_uavs, 100);

@@ -86,6 +86,16 @@ dds::WriterQosEdit keep_all_commands() {
   };
 }
 
+dds::WriterQosEdit keep_commands() {
+  return [](eprosima::fastdds::dds::DataWriterQos& qos) {
+    qos.durability().kind = eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    qos.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = 200;
+    qos.resource_limits().max_samples_per_instance = 200;
+    qos.resource_limits().max_samples = qos.resource_limits().max_instances * 200;
+  };
+}
+
 std::unique_ptr<NetworkService> start_service(const NetsvcConfig& config) {
   auto service = std::make_unique<NetworkService>(config);
   service->configure();

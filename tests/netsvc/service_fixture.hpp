@@ -38,6 +38,9 @@ std::vector<msg::LinkKpi> fly_by_hand(TestAgent& agent, const msg::Registration&
 // every command a test writes is delivered (the profile's KEEP_LAST 4 drops the oldest of a
 // UAV's commands not yet sent).
 dds::WriterQosEdit keep_all_commands();
+// The command writer of an agent that keeps its commands (skylink-agent --keep-commands), for
+// a service with service.resume.
+dds::WriterQosEdit keep_commands();
 
 // A configured and activated service.
 std::unique_ptr<NetworkService> start_service(const NetsvcConfig& config);

@@ -74,6 +74,9 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
   config.participant.qos_file = args.qos_file;
   config.participant.partition = args.partition;
   config.participant.overrides.udp_only = args.udp_only;
+  if (args.keep_commands) {
+    config.participant.overrides.command_history = std::max(1, profile.scenario.mission.segments);
+  }
   config.participant.name = args.identity;
   config.participant.security = security.config;
   config.timeout_s = args.timeout_s;
@@ -184,6 +187,9 @@ void add_agent_options(CLI::App& app, AgentArgs& a) {
                                                  : std::string();
       });
   app.add_flag("--udp-only", a.udp_only, "UDPv4 only, no shared memory (default: both)");
+  app.add_flag("--keep-commands", a.keep_commands,
+               "Keep each flight's commands (TRANSIENT_LOCAL) so that a skylink-netsvc with "
+               "--resume flies them again after a restart; needed with such a service");
   add_security_options(app, a.security, "agents-fleet");
   app.add_option("--out", a.out, "Output folder")->required();
   app.add_option("--timeout-s", a.timeout_s,

@@ -93,15 +93,6 @@ FleetAgent::Impl::Impl(const AgentProfile& p, FleetConfig c) : profile(p), confi
   dds::WriterOptions command_options;
   command_options.listener = &command_listener;
   command_options.mask = fdds::StatusMask::publication_matched();
-  // The writer keeps each flight's whole command history (TRANSIENT_LOCAL): a restarted
-  // service flies it again to where the flight is (docs/dds.md, "When the service restarts").
-  const auto history = static_cast<std::int32_t>(std::max(1, profile.scenario.mission.segments));
-  command_options.edit_qos = [history](fdds::DataWriterQos& qos) {
-    qos.history().depth = history;
-    qos.resource_limits().max_samples_per_instance = history;
-    const std::int32_t instances = qos.resource_limits().max_instances;
-    qos.resource_limits().max_samples = instances > 0 ? instances * history : 0;
-  };
   command_writer = &participant->create_writer(dds::TopicId::speed_command, command_options);
   agent_logger()->debug("uavs={}: filter \"{}\"", format_uav_ids(config.uav_ids),
                         filter.expression);
@@ -470,8 +461,9 @@ void FleetAgent::Impl::restart_flight(Slot& slot, const msg::RegistrationStatus&
   ++resumes;
   std::vector<std::pair<dds::WriterGuid, msg::LinkKpi>> held_kpis;
   held_kpis.swap(slot.held_kpis);
-  if (config.batch_id != 0) {
-    // Batched commands are not kept (docs/dds.md): the new service waits for segment 0.
+  // Without kept commands (--keep-commands; batched ones are never kept) the new service has
+  // no history to fly: it waits for segment 0, and the flight starts again.
+  if (config.batch_id != 0 || !config.participant.overrides.command_history) {
     if (slot.agent.restart(status)) {
       slot.status_writer = writer;
       slot.last_status_at_s = written_at_s;

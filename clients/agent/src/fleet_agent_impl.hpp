@@ -80,6 +80,11 @@ struct FleetAgent::Impl {
   // them.
   ~Impl() {
     outbox.stop();
+    // The kept command histories first: deleting a writer that holds a large
+    // TRANSIENT_LOCAL history made Fast DDS 2.9 spin for minutes building GAPs
+    // (StatefulWriter::add_gaps_for_holes_in_history_) at every heartbeat.
+    std::size_t removed = 0;
+    if (command_writer != nullptr) command_writer->clear_history(&removed);
     participant.reset();
   }
 
@@ -136,8 +141,9 @@ struct FleetAgent::Impl {
   void flush_held_restarts();
   void on_status_writer_matched(const fdds::SubscriptionMatchedStatus& status);
   bool status_writer_matched(const dds::WriterGuid& writer);
-  // A new acceptance of a flying UAV (a restarted service, or a standby that took over): the
-  // per-UAV flight resumes where it is; a batched one starts again from segment 0.
+  // A new acceptance of a flying UAV (a restarted service, or a standby that took over): a
+  // per-UAV flight whose commands are kept resumes where it is; any other starts again from
+  // segment 0.
   void restart_flight(Slot& slot, const msg::RegistrationStatus& status,
                       const dds::WriterGuid& writer, double written_at_s, Pending& pending);
   // A KPI of the slot's flight from its service (under the slot's lock).

@@ -38,6 +38,9 @@ void add_command_line(CLI::App& app, CommandLine& c) {
   app.add_flag("--standby", c.standby,
                "service.role: standby: follow the shard's flights silently and take them over "
                "when no other service speaks for it (default: primary)");
+  app.add_flag("--resume", c.resume,
+               "service.resume: fly the agents' kept command histories again after a restart "
+               "(agents need --keep-commands; default: off)");
   add_override(app, "--time-scale", c.time_scale,
                "service.time_scale: realtime wall seconds per simulated second (default 1)");
   add_override(app, "--command-deadline", c.command_deadline_s,
@@ -86,6 +89,7 @@ NetsvcConfig resolve_config(const CommandLine& c) {
   if (c.shard_uav_ids) service.shard_uav_ids = *c.shard_uav_ids;
   if (c.udp_only) service.udp_only = true;
   if (c.standby) service.role = ServiceRole::standby;
+  if (c.resume) service.resume = true;
   if (c.security_dir) {
     service.security.enabled = true;
     service.security.files = dds::security_files_in(*c.security_dir, c.security_identity);

@@ -295,7 +295,9 @@ FleetStore::CommandOutcome FleetStore::accept_command(const CommandRequest& comm
   if (record == nullptr) {
     // A per-UAV command may come before its registration is admitted: a restarted service
     // receives both histories at once, on two topics.
-    if (!command.batch_id) return keep_early(stripe, command, now_());
+    if (!command.batch_id && limits_.keep_early_commands) {
+      return keep_early(stripe, command, now_());
+    }
     return dropped(command, DropReason::unknown, [] { return "no such UAV"; });
   }
   if (!dds::same_participant(command.writer, record->owner)) {
@@ -494,17 +496,17 @@ void FleetStore::drop_early(Stripe& stripe, std::uint32_t uav_id, const char* wh
 std::optional<SegmentTicket> FleetStore::ticket_from_ahead(Stripe& stripe, std::uint32_t uav_id,
                                                            Record& record) {
   const CommandRequest command = std::move(record.ahead.front());
-  record.ahead.pop_front();
+  record.ahead.erase(record.ahead.begin());
   if (command.segment_index != record.next_segment) {
     // Commands of one writer come in order: a hole here is not a history, but a command
     // written ahead of its KPI. It and the later ones are dropped.
     dropped(command, DropReason::wrong_segment,
             [&] { return fmt::format("expected seg={}", record.next_segment); });
-    while (!record.ahead.empty()) {
-      dropped(record.ahead.front(), DropReason::wrong_segment,
+    for (const CommandRequest& later : record.ahead) {
+      dropped(later, DropReason::wrong_segment,
               [&] { return fmt::format("expected seg={}", record.next_segment); });
-      record.ahead.pop_front();
     }
+    record.ahead.clear();
     return std::nullopt;
   }
   auto outcome = decide_command(stripe, uav_id, record, command, true);
@@ -567,7 +569,7 @@ bool FleetStore::complete_segment(const SegmentTicket& ticket, FlownSegment flow
                                         next.v_lo_mps, next.v_hi_mps, batch_of(*record),
                                         joins_batch});
   if (keep_last_kpi_) {
-    record->last_kpi = std::get<SegmentKpi>(stripe.outbox.back());
+    record->last_kpi = std::make_unique<SegmentKpi>(std::get<SegmentKpi>(stripe.outbox.back()));
     record->reassert_kpi = false;
   }
   publish_outbox(stripe, std::move(lock));
@@ -713,7 +715,7 @@ std::size_t FleetStore::reassert_statuses() {
       if (!is_live(record.state)) continue;
       ++flights;
       stripe.outbox.emplace_back(accepted_event({id, record.owner}, record));
-      record.reassert_kpi = !record.busy && record.last_kpi.has_value();
+      record.reassert_kpi = !record.busy && record.last_kpi != nullptr;
     }
     publish_outbox(stripe, std::move(lock));
   }

@@ -28,7 +28,6 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -74,10 +73,13 @@ struct StoreLimits {
   // Commands of one UAV held for later segments while one is in flight.
   std::size_t max_commands_ahead = 1024;
   // Commands that came before their UAV's registration was admitted (the registration and
-  // the history travel on two topics): all UAVs together, and how long one is kept while no
-  // registration is waiting to be handled; then it is dropped as `unknown`.
+  // the history travel on two topics; a standby admits after its primary): with
+  // service.resume or as a standby only, else they are `unknown` at once):
+  // all UAVs together, and how long one is kept while no registration is waiting to be
+  // handled; then it is dropped as `unknown`.
+  bool keep_early_commands = false;
   std::uint64_t max_early_commands = 200'000;
-  Duration early_hold = std::chrono::seconds(2);
+  Duration early_hold = std::chrono::seconds(10);
 };
 
 // A registration in the store's terms, after the field check.
@@ -242,10 +244,10 @@ class FleetStore {
     bool silence_queued = false;      // its silence deadline is in the expiry queue
     Clock::time_point last_activity;  // last status or KPI decided
     // The owner's per-UAV commands for segments after next_segment, in segment order (kept
-    // while a segment is in flight).
-    std::deque<CommandRequest> ahead;
-    std::optional<SegmentKpi> last_kpi;  // set_keep_last_kpi: the last KPI decided
-    bool reassert_kpi = false;           // reassert_statuses marked last_kpi
+    // while a segment is in flight). A vector: empty, it allocates nothing (a deque does).
+    std::vector<CommandRequest> ahead;
+    std::unique_ptr<SegmentKpi> last_kpi;  // set_keep_last_kpi: the last KPI decided
+    bool reassert_kpi = false;             // reassert_statuses marked last_kpi
   };
 
   // Per-UAV commands for a uav_id with no live record, in arrival order.

@@ -424,6 +424,7 @@ void NetworkService::configure() {
     participant_config.partition = service.partition;
     participant_config.overrides.udp_only = service.udp_only;
     participant_config.overrides.fleet_size = kInstanceHeadroom * service.max_uavs;
+    if (service.resume) participant_config.overrides.command_history = dds::kResumeReaderDepth;
     participant_config.on_participant = [&s](const dds::ParticipantEvent& event) {
       s.participants.update(event);
     };
@@ -445,6 +446,9 @@ void NetworkService::configure() {
     limits.max_live_path_vertices = service.max_live_path_vertices;
     limits.command_deadline = seconds(service.command_deadline_s);
     limits.linger = seconds(service.done_linger_s);
+    // A standby admits a registration after the primary did, and the agent commands as soon
+    // as the primary accepted: the standby gets commands before it admits their UAV.
+    limits.keep_early_commands = service.resume || service.role == ServiceRole::standby;
     s.store.set_limits(limits);
     s.store.set_registrations_pending(&s.registrations_pending);
     s.store.set_flyer([&s](const SegmentTicket& ticket) { s.fly(ticket); });

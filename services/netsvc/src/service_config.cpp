@@ -26,6 +26,7 @@ const std::vector<std::string> kKeys{"domain_id",
                                      "udp_only",
                                      "clock",
                                      "role",
+                                     "resume",
                                      "time_scale",
                                      "command_deadline_s",
                                      "done_linger_s",
@@ -213,6 +214,8 @@ void read_key(const std::string& key, const YAML::Node& node, ServiceConfig& c,
     } else {
       errors.push_back({field(key), text, "lockstep or realtime"});
     }
+  } else if (key == "resume") {
+    read_scalar(node, key, "true or false", c.resume, errors);
   } else if (key == "role") {
     std::string text;
     if (!read_scalar(node, key, "primary or standby", text, errors)) return;
@@ -437,6 +440,7 @@ std::string service_config_to_yaml(const ServiceConfig& c) {
   out << YAML::Key << "udp_only" << YAML::Value << c.udp_only;
   out << YAML::Key << "clock" << YAML::Value << clock_name(c.clock);
   out << YAML::Key << "role" << YAML::Value << role_name(c.role);
+  out << YAML::Key << "resume" << YAML::Value << c.resume;
   out << YAML::Key << "time_scale" << YAML::Value << fmt::format("{}", c.time_scale);
   out << YAML::Key << "command_deadline_s" << YAML::Value
       << fmt::format("{}", c.command_deadline_s);

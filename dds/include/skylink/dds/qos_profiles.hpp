@@ -44,6 +44,10 @@ struct FlowLimit {
 inline constexpr const char* kFlowControllerName = "skylink_flow";
 
 // C++ overrides on top of the XML profiles; unset members leave the profile as it is.
+// Samples per UAV a resuming service's command reader keeps: a flight's history comes in one
+// burst (QosOverrides::command_history).
+inline constexpr std::int32_t kResumeReaderDepth = 256;
+
 struct QosOverrides {
   // Fleet size for every keyed endpoint: max_instances = fleet_size and max_samples =
   // fleet_size * history depth, on writers and readers alike.
@@ -57,6 +61,13 @@ struct QosOverrides {
   // UDPv4 only: no shared-memory transport, so that processes on one machine talk as if on
   // different hosts (network namespaces share /dev/shm).
   bool udp_only = false;
+  // Resume (docs/dds.md, "When the service restarts"): speed_command writers keep each
+  // flight's commands (TRANSIENT_LOCAL, KEEP_LAST of this depth: the mission's segments)
+  // and the service's command readers ask for them (TRANSIENT_LOCAL, up to
+  // kResumeReaderDepth per UAV). Off in the profiles: it costs the fleet throughput (docs/
+  // performance.md), and a TRANSIENT_LOCAL reader matches no VOLATILE writer, so the service
+  // and every agent must agree.
+  std::optional<std::int32_t> command_history;
 };
 
 // Participant QoS from kParticipantProfile plus the flow controller and transport overrides.

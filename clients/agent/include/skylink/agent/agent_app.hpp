@@ -35,6 +35,9 @@ struct AgentArgs {
   // (service.uav_id_owners) binds uav_ids to.
   std::string identity = "skylink-agent";
   bool udp_only = false;  // UDPv4 only, no shared memory
+  // The speed_command writer keeps each flight's commands, so that a restarted or standby
+  // service with service.resume flies them again (QosOverrides::command_history).
+  bool keep_commands = false;
   SecurityArgs security;  // DDS Security; off unless a folder or a file is given
   std::string out;
   double timeout_s = 60.0;

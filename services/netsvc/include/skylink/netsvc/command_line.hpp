@@ -24,6 +24,7 @@ struct CommandLine {
   std::optional<std::string> shard_uav_ids;
   bool udp_only = false;
   bool standby = false;
+  bool resume = false;
   std::optional<std::string> clock;
   std::optional<double> time_scale;
   std::optional<double> command_deadline_s;

@@ -47,6 +47,11 @@ struct ServiceConfig {
   bool udp_only = false;  // UDPv4 only, no shared memory (hosts in network namespaces)
   ClockMode clock = ClockMode::lockstep;
   ServiceRole role = ServiceRole::primary;
+  // Resume: the command reader asks for the agents' kept command histories
+  // (TRANSIENT_LOCAL), so a restarted service, or a standby that starts late, flies every
+  // live flight again to where it is. Agents must keep their commands (skylink-agent
+  // --keep-commands): a VOLATILE command writer does not match such a reader.
+  bool resume = false;
   double time_scale = 1.0;           // realtime: wall seconds per simulated second
   double command_deadline_s = 10.0;  // a live UAV with no valid command this long expires
   double done_linger_s = 5.0;        // finished UAVs keep their instances this long
