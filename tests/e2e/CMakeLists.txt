@@ -21,6 +21,10 @@ skylink_add_e2e_test(agent_sigkill agent_sigkill.sh)
 skylink_add_e2e_test(service_restart service_restart.sh)
 # Hot standby: the primary killed mid-flight, the standby takes every flight over.
 skylink_add_e2e_test(standby_takeover standby_takeover.sh)
+# Hot standby: the standby killed mid-flight changes nothing for the UAVs.
+skylink_add_e2e_test(standby_killed standby_killed.sh)
+# Hot standby: both killed mid-flight, one service restarted with resume resumes every flight.
+skylink_add_e2e_test(standby_both_killed standby_both_killed.sh)
 # SIGTERM / SIGINT stop the service cleanly; a second signal during the stop ends it at once.
 skylink_add_e2e_test(netsvc_signals netsvc_signals.sh)
 # Batched delivery (docs/dds.md): per-UAV, batched and mixed fleets fly bit-identical missions.
