@@ -1,0 +1,304 @@
+#!/usr/bin/env bash
+# netns_standby: a primary and a hot standby on two "hosts", the primary's host cut off the
+# network mid-flight. Four network namespaces of this test's own:
+#
+#   sk-primary-<pid>  10.<a>.<b>.1  skylink-netsvc --shard 1-80 (the primary)
+#   sk-standby-<pid>  10.<a>.<b>.2  skylink-netsvc --shard 1-80 --standby
+#   sk-agents-<pid>   10.<a>.<b>.3  skylink-agent --uavs 1-40, later the reference 41-80
+#   sk-sw-<pid>       the "switch": a bridge holding the other end of each host's veth
+#
+# Every program is started through deploy/launch/skylink-launch.sh with --udp-only, as in
+# netns_fleet, so the only way between them is UDP through the bridge. They find each other
+# by simple discovery (multicast over the bridge, as netns_fleet_secured), not through a
+# Discovery Server: a Fast DDS 2.9 Discovery Server tells a client only of the endpoints on
+# topics it has an endpoint of itself, and a standby has none on registration_status, so it
+# would never see the primary speak (docs/dds.md, "Hot standby"). Both services run with the
+# realtime clock (a mission lasts about 5 wall seconds, so the cut lands mid-flight) and
+# --resume; the agent keeps its commands.
+#
+# Once every UAV flew segment k (a random one of 1-4) on both services, the primary's port on
+# the bridge is taken down: its host is cut off, its process keeps running. A host cut off
+# the network is handled like a killed primary, after the participant lease (5 s; docs/dds.md,
+# "Hot standby"): the standby logs `takeover:`; the agent exits 0 with all 40 UAVs done, each
+# resumed once (fleet.json resumes 40) and none flown again from segment 0; each segments.csv
+# equals, byte for byte, an undisturbed flight of the same rd_seed (UAVs 41-80, flown
+# afterwards by a reference agent against the standby). At the end the primary, still
+# running on its cut-off host, stops cleanly on SIGTERM and has finished no flight (since
+# start done=0, no `uav=N: done`); the standby finished all 80, logs no error and stops
+# cleanly. Skips (exit 77) when not root or when the namespaces or links cannot be made.
+# Every wait is bounded; the trap stops every process and deletes every namespace and link;
+# logs are printed on failure (NETNS_KEEP=1 keeps the temp dir of a passing run too).
+#   bash netns_standby.sh <skylink-netsvc> <skylink-agent>
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+launcher="$here/../../deploy/launch/skylink-launch.sh"
+# shellcheck source-path=SCRIPTDIR source=netns_hosts.sh
+source "$here/netns_hosts.sh"
+# shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
+source "$here/../lib/stop_processes.sh"
+scenario="$here/../e2e/config/e2e.yaml"
+(($# == 2)) || { echo "usage: bash netns_standby.sh <skylink-netsvc> <skylink-agent>" >&2; exit 2; }
+readonly name=netns_standby poll_s=0.1 segments=40
+
+skip() {
+  echo "SKIP ($name): needs root and ip netns: $*"
+  exit 77
+}
+fail() {
+  echo "FAIL ($name): $*" >&2
+  show_logs
+  exit 1
+}
+
+netsvc=$1
+agent=$2
+[[ -x $netsvc ]] || fail "skylink-netsvc not executable: $netsvc"
+[[ -x $agent ]] || fail "skylink-agent not executable: $agent"
+[[ -r $launcher && -r $scenario ]] || fail "launcher or scenario missing: $launcher $scenario"
+(($(id -u) == 0)) || skip "not root (uid $(id -u))"
+command -v ip >/dev/null || skip "no ip command (Debian package iproute2)"
+# The test gives every connection option itself: none may come from the environment.
+unset ROS_DISCOVERY_SERVER SKYLINK_DISCOVERY SKYLINK_SECURITY_DIR SKYLINK_SECURITY_IDENTITY
+
+id=$$
+ns_primary=sk-primary-$id
+ns_standby=sk-standby-$id
+ns_agents=sk-agents-$id
+ns_sw=sk-sw-$id
+# 10.a.b.0/24 from the pid, as netns_fleet: isolated namespaces, no clash with a real network.
+net="10.$((64 + (id >> 8) % 128)).$((id % 256))"
+# The primary is the first host: its veth's peer on the bridge is h1.
+primary_port=h1
+namespaces=()
+pids=()
+tmp=""
+
+show_logs() {
+  local log
+  [[ -n $tmp ]] || return 0
+  for log in "$tmp"/*.log; do
+    [[ -e $log ]] || continue
+    echo "----- tail of $(basename "$log") -----" >&2
+    tail -n 40 "$log" >&2
+  done
+}
+
+alive() { kill -0 "$1" 2>/dev/null; }
+
+# On exit, whatever the reason: TERM every child, KILL what is left after 10 s and anything
+# else still in our namespaces, delete the links and the namespaces, check that none is left.
+cleanup() {
+  local rc=$?
+  set +e
+  trap - EXIT INT TERM
+  stop_processes "$name" "$poll_s" "${pids[@]}"
+  netns_hosts_remove "sk-(primary|standby|agents|sw)" "$id" "$ns_sw" "$ns_primary" \
+    "$ns_standby" "$ns_agents" || rc=1
+  if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
+    echo "$name: PASS; files kept in $tmp (NETNS_KEEP)"
+  elif ((rc == 0)); then
+    [[ -n $tmp ]] && rm -rf "$tmp"
+    echo "$name: PASS"
+  elif ((rc == 77)); then
+    [[ -n $tmp ]] && rm -rf "$tmp"
+  elif [[ -n $tmp ]]; then
+    echo "$name: failed (exit $rc); files kept in $tmp" >&2
+  fi
+  exit "$rc"
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+# --- the network ---------------------------------------------------------------------------
+netns_hosts_make skip "$ns_sw" "$net" "$ns_primary" "$ns_standby" "$ns_agents"
+tmp=$(mktemp -d -t "skylink-$name.XXXXXX")
+echo "$name: namespaces ${namespaces[*]} net=$net.0/24 dir=$tmp"
+
+# --- the processes -------------------------------------------------------------------------
+# start <log name> <namespace> <command...>: in the namespace, in the background, output in
+# $tmp/<log name>.log; `ip netns exec`, `env` and the launcher all exec, so the pid ($last)
+# is the program's own.
+start() {
+  local log="$tmp/$1.log" ns=$2
+  shift 2
+  ip netns exec "$ns" "$@" >"$log" 2>&1 &
+  last=$!
+  pids+=("$last")
+}
+
+# wait_log <log name> <extended regex> <seconds> <pid>: until a line matches; fails at the
+# deadline or when the process ends first.
+wait_log() {
+  local file="$tmp/$1.log" deadline=$((SECONDS + $3))
+  until grep -qE -- "$2" "$file" 2>/dev/null; do
+    alive "$4" || grep -qE -- "$2" "$file" || fail "$1 (pid $4) ended before /$2/"
+    ((SECONDS < deadline)) || fail "no line /$2/ in $1.log within $3 s"
+    sleep "$poll_s"
+  done
+}
+
+# missing_uavs <log name> <first> <last> <format with %d>: the ids among first..last that
+# have no line matching the regex printf(format, id).
+missing_uavs() {
+  local file="$tmp/$1.log" uav missing=()
+  for ((uav = $2; uav <= $3; ++uav)); do
+    # shellcheck disable=SC2059
+    grep -qE -- "$(printf "$4" "$uav")" "$file" || missing+=("$uav")
+  done
+  echo "${missing[*]}"
+}
+
+# wait_uavs <log name> <first> <last> <format> <seconds> <pid>: until every UAV has its line;
+# fails at the deadline or when the process ends first.
+wait_uavs() {
+  local deadline=$((SECONDS + $5)) missing
+  while :; do
+    missing=$(missing_uavs "$1" "$2" "$3" "$4")
+    [[ -z $missing ]] && return 0
+    alive "$6" || fail "pid $6 ended; $1.log has no /$4/ for uavs $missing"
+    ((SECONDS < deadline)) || fail "$1.log: no /$4/ within $5 s for uavs $missing"
+    sleep "$poll_s"
+  done
+}
+
+# expect_exit <pid> <seconds> <code> <what> [<pid> <name>]...: the process ends within the
+# time, with the code; fails at once if one of the other processes named ends first.
+expect_exit() {
+  local pid=$1 deadline=$((SECONDS + $2)) code=0 expected=$3 what=$4 i watched=("${@:5}")
+  while alive "$pid"; do
+    for ((i = 0; i < ${#watched[@]}; i += 2)); do
+      alive "${watched[i]}" && continue
+      wait "${watched[i]}" && code=0 || code=$?
+      fail "${watched[i + 1]} (pid ${watched[i]}) ended with exit $code while $what ran"
+    done
+    ((SECONDS < deadline)) || fail "$what (pid $pid) still running after $2 s"
+    sleep "$poll_s"
+  done
+  wait "$pid" || code=$?
+  ((code == expected)) || fail "$what exited $code, expected $expected"
+}
+
+# in_namespace <pid> <namespace> <what>: the process runs in that namespace (call it once the
+# process has logged something: until `ip netns exec` switched, it runs in the host's).
+in_namespace() {
+  local actual
+  actual=$(ip netns identify "$1" 2>/dev/null || true)
+  [[ $actual == "$2" ]] || fail "$3 (pid $1) runs in namespace '$actual', not $2"
+}
+
+# check_flights <out dir> <first> <last>: a summary.json of every segment and a segments.csv
+# of one row per segment (0, 1, ... in order) for each UAV, and fleet.json counts them done.
+check_flights() {
+  local dir=$1 uav n=$(($3 - $2 + 1)) rows
+  rows=$(seq 0 $((segments - 1)))
+  for ((uav = $2; uav <= $3; ++uav)); do
+    grep -qE "^  \"segments\": $segments,?\$" "$dir/uav-$uav/summary.json" 2>/dev/null ||
+      fail "$dir/uav-$uav/summary.json missing or not of $segments segments"
+    [[ $(tail -n +2 "$dir/uav-$uav/segments.csv" | cut -d, -f1) == "$rows" ]] ||
+      fail "$dir/uav-$uav/segments.csv: segment column is not 0..$((segments - 1))"
+  done
+  grep -qE "^  \"done\": $n,\$" "$dir/fleet.json" || fail "$dir/fleet.json: done is not $n"
+  grep -qE '^  "failed": 0,$' "$dir/fleet.json" || fail "$dir/fleet.json: failed is not 0"
+}
+
+# last_summary <log name>: the service's last summary line (deactivate logs one last).
+last_summary() {
+  grep -E '\] summary: uavs ' "$tmp/$1.log" | tail -n 1
+}
+
+# stop_service <pid> <log name> <what>: SIGTERM; exit 0 within 30 s and a clean shutdown.
+stop_service() {
+  alive "$1" || fail "$3 (pid $1) is not running before SIGTERM"
+  kill -TERM "$1"
+  expect_exit "$1" 30 0 "$3 after SIGTERM"
+  grep -qE 'finalized: DDS entities deleted' "$tmp/$2.log" || fail "$3 did not log its clean shutdown"
+}
+
+# trace: every flown segment is logged; a summary a second.
+service_args=(--config "$scenario" --log-level trace --summary-period 1 --clock realtime
+  --time-scale 0.02 --resume)
+start primary "$ns_primary" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
+  --shard 1-80 --udp-only -- "${service_args[@]}"
+primary=$last
+wait_log primary 'ready: domain=0 ' 30 "$primary"
+start standby "$ns_standby" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
+  --shard 1-80 --udp-only -- "${service_args[@]}" --standby
+standby=$last
+wait_log standby 'ready: domain=0 ' 30 "$standby"
+in_namespace "$primary" "$ns_primary" "the primary"
+in_namespace "$standby" "$ns_standby" "the standby"
+grep -q "standby: following shard '1-80'" "$tmp/standby.log" || fail "the standby did not say so"
+
+# --timeout-s: the UAVs hear nothing between the cut and the standby's takeover.
+agent_args=(--config "$scenario" --seed-base 1 --timeout-s 60 --keep-commands)
+start agent "$ns_agents" env SKYLINK_AGENT_BIN="$agent" bash "$launcher" agents \
+  --uavs 1-40 --udp-only -- "${agent_args[@]}" --out "$tmp/agent"
+agent_pid=$last
+wait_log agent 'skylink-launch: role=agents' 10 "$agent_pid"
+in_namespace "$agent_pid" "$ns_agents" "the agent"
+started=$SECONDS
+
+# The cut: once every UAV flew segment k, a random one of 1-4, on both services.
+k=$((1 + RANDOM % 4))
+wait_uavs primary 1 40 "\\] uav=%d seg=$k: flown " 60 "$agent_pid"
+wait_uavs standby 1 40 "\\] uav=%d seg=$k: flown " 10 "$agent_pid"
+if grep -q 'takeover:' "$tmp/standby.log"; then
+  fail "the standby took over while the primary was on the network"
+fi
+ip -n "$ns_sw" link set "$primary_port" down || fail "cannot take the primary's bridge port down"
+cut=$SECONDS
+if grep -qE '\] uav=([1-9]|[1-3][0-9]|40): done$' "$tmp/primary.log"; then
+  fail "a UAV finished before the cut; the test proves nothing"
+fi
+alive "$primary" || fail "the primary ended at the cut"
+
+wait_log standby 'takeover: no other service speaks for shard' 30 "$standby"
+took_over=$SECONDS
+expect_exit "$agent_pid" 90 0 "the agent" "$standby" "the standby"
+flown=$SECONDS
+
+# --- checks --------------------------------------------------------------------------------
+check_flights "$tmp/agent" 1 40
+missing=$(missing_uavs agent 1 40 \
+  'uav=%d seg=[0-9]+: a new service accepted the registration; the flight goes on where it is')
+[[ -z $missing ]] || fail "the agent did not resume uavs $missing"
+if grep -q 'flying the mission again from segment 0' "$tmp/agent.log"; then
+  fail "the agent restarted a flight from segment 0"
+fi
+resumes=$(sed -nE 's/^  "resumes": ([0-9]+),?$/\1/p' "$tmp/agent/fleet.json")
+[[ $resumes == 40 ]] || fail "fleet.json: resumes=$resumes, not 40 (one takeover per UAV)"
+gap_s=$(grep -A 3 '"longest_kpi_gap"' "$tmp/agent/fleet.json" |
+  sed -nE 's/^ *"s": ([0-9.e+-]+),?$/\1/p')
+
+# The reference: the same 40 rd_seeds, undisturbed (the standby speaks now).
+start reference "$ns_agents" env SKYLINK_AGENT_BIN="$agent" bash "$launcher" agents \
+  --uavs 41-80 --udp-only -- "${agent_args[@]}" --out "$tmp/reference"
+reference=$last
+expect_exit "$reference" 90 0 "the reference agent" "$standby" "the standby"
+check_flights "$tmp/reference" 41 80
+for ((uav = 1; uav <= 40; ++uav)); do
+  cmp -s "$tmp/agent/uav-$uav/segments.csv" "$tmp/reference/uav-$((uav + 40))/segments.csv" ||
+    fail "uav=$uav: segments.csv differs from the undisturbed flight (uav=$((uav + 40)))"
+done
+
+# The primary ran on, unheard, on its cut-off host: it finished no flight.
+alive "$primary" || fail "the primary ended on its cut-off host"
+stop_service "$primary" primary "the cut-off primary"
+if grep -qE '\] uav=[0-9]+: done$' "$tmp/primary.log"; then
+  fail "the cut-off primary finished a flight"
+fi
+[[ $(last_summary primary) == *"(since start: done=0 "* ]] ||
+  fail "the cut-off primary counts missions done: $(last_summary primary)"
+missing=$(missing_uavs standby 1 80 '\] uav=%d: done$')
+[[ -z $missing ]] || fail "the standby did not finish uavs $missing"
+stop_service "$standby" standby "the standby"
+[[ $(last_summary standby) == *"(since start: done=80 expired=0 failed=0)"* ]] ||
+  fail "the standby: expected since start done=80 expired=0 failed=0, got: $(last_summary standby)"
+if grep -E '\] \[(error|critical)\]' "$tmp/standby.log"; then
+  fail "the standby logged errors (above)"
+fi
+echo "$name: cut the primary's host off after segment $k; the standby took over" \
+  "$((took_over - cut)) s later; 40 UAVs done in $((flown - started)) s, longest wait for a" \
+  "KPI ${gap_s} s"
