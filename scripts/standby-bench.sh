@@ -9,6 +9,7 @@
 #   restart   one service SIGKILLed KILL_S after the agents start and a new one started
 #             RESTART_S later: the longest wait, and the resume time (that wait less the time
 #             from the kill to the new service's "active" line)
+#             (and replayed_per_uav, the segments flown before the kill)
 # Each mode runs REPS times, the modes taking turns. One line per run, then medians.
 #   bash scripts/standby-bench.sh BUILD [REPS]
 # Environment: UAVS (1000), PROCS (4), KILL_S (3), RESTART_S (6), MODES ("plain standby
@@ -110,18 +111,22 @@ run() { # mode index
   kill -TERM "$primary" 2>/dev/null || true
   [[ -n $standby ]] && kill -TERM "$standby" 2>/dev/null
   wait 2>/dev/null || true
-  local gaps
+  local gaps replayed=""
+  # The commands the restarted service replayed: the segments flown before the kill.
+  [[ $mode == restart ]] && replayed=$(sed -nE 's/.* resumed replayed=([0-9]+) .*/\1/p' \
+    "$dir/primary-again.log" | tail -1)
   gaps=$(for ((i = 0; i < procs; ++i)); do
     grep -A 1 '"longest_kpi_gap"' "$dir/agents-$i/fleet.json" | sed -nE 's/^ *"s": ([0-9.e+-]+),?$/\1/p'
   done | tr '\n' ' ')
   awk -v mode="$mode" -v t0="$t0" -v t1="$t1" -v tk="$t_kill" -v ta="$t_active" \
     -v n="$uavs" -v seg="$segments" -v peak="$peak" -v per="$per" -v gaps="$gaps" \
-    -v failed="$failed" 'BEGIN {
+    -v failed="$failed" -v replayed="$replayed" 'BEGIN {
       wall = t1 - t0; g = split(gaps, gap, " "); longest = 0
       for (i = 1; i <= g; ++i) if (gap[i] > longest) longest = gap[i]
       printf "%s wall_s=%.2f seg_per_s=%.0f agent_peak_kib_per_uav=%.2f longest_gaps_s=%s", \
         mode, wall, n * seg / wall, peak / per, gaps
       if (ta != "") printf " down_s=%.3f resume_s=%.3f", ta - tk, longest - (ta - tk)
+      if (replayed != "") printf " replayed_per_uav=%.1f", replayed / n
       if (failed) printf " AGENT-FAILED"
       printf "\n"
     }' | tee -a "$out/runs.txt"

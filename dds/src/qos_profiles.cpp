@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <limits>
@@ -130,6 +131,22 @@ fdds::DataWriterQos writer_qos(fdds::Publisher& publisher, TopicId id,
     qos.resource_limits().max_samples_per_instance = depth;
     const std::int32_t instances = qos.resource_limits().max_instances;
     qos.resource_limits().max_samples = instances > 0 ? instances * depth : 0;
+    if (overrides.command_history_uavs) {
+      const std::int64_t uavs = *overrides.command_history_uavs;
+      if (uavs < 1) {
+        throw std::runtime_error("QoS override command_history_uavs must be positive, got " +
+                                 std::to_string(uavs));
+      }
+      std::int64_t allocated = uavs * depth;
+      if (qos.resource_limits().max_samples > 0) {
+        allocated = std::min<std::int64_t>(allocated, qos.resource_limits().max_samples);
+      }
+      if (allocated > std::numeric_limits<std::int32_t>::max()) {
+        throw std::runtime_error("QoS override command_history_uavs " + std::to_string(uavs) +
+                                 " times depth " + std::to_string(depth) + " overflows");
+      }
+      qos.resource_limits().allocated_samples = static_cast<std::int32_t>(allocated);
+    }
   }
   if (overrides.fleet_size) {
     apply_fleet_size(qos.resource_limits(), qos.history(), *overrides.fleet_size);

@@ -221,6 +221,39 @@ TEST(QosOverridesTest, CommandHistoryKeepsEveryCommandOfAFlight) {
             fdds::VOLATILE_DURABILITY_QOS);
 }
 
+// An agent process's command writer allocates its fleet's whole kept history up front: Fast
+// DDS 2.9 sizes a matched reader's list of the writer's changes at allocated_samples and
+// grows it one entry at a time past that (O(n^2) for a restarted service matching n kept
+// commands).
+TEST(QosOverridesTest, CommandHistoryUavsAllocateTheWholeHistory) {
+  QosOverrides overrides;
+  overrides.command_history = 200;
+  overrides.command_history_uavs = 250;
+  auto agent = make_test_participant("qos", overrides);
+  const auto& w = agent->create_writer(TopicId::speed_command).get_qos();
+  EXPECT_EQ(w.resource_limits().allocated_samples, 250 * 200);
+  EXPECT_EQ(w.resource_limits().max_samples_per_instance, 200);
+  // Without it, the profile's allocation.
+  QosOverrides unsized;
+  unsized.command_history = 200;
+  auto plain = make_test_participant("qos", unsized);
+  EXPECT_EQ(
+      plain->create_writer(TopicId::speed_command).get_qos().resource_limits().allocated_samples,
+      1'000);
+  // Never more than max_samples (max_instances * depth).
+  QosOverrides many = overrides;
+  many.command_history_uavs = 20'000;
+  many.fleet_size = 100;
+  auto big = make_test_participant("qos", many);
+  const auto& limits = big->create_writer(TopicId::speed_command).get_qos().resource_limits();
+  EXPECT_EQ(limits.allocated_samples, limits.max_samples);
+  // Refused when not positive.
+  QosOverrides zero = overrides;
+  zero.command_history_uavs = 0;
+  auto refused = make_test_participant("qos", zero);
+  EXPECT_THROW(refused->create_writer(TopicId::speed_command), std::runtime_error);
+}
+
 TEST(QosOverridesTest, NonPositiveFleetSizeIsRefused) {
   QosOverrides overrides;
   overrides.fleet_size = 0;

@@ -76,6 +76,8 @@ int fly(const AgentArgs& args, const std::function<void(FleetAgent*)>& on_fleet)
   config.participant.overrides.udp_only = args.udp_only;
   if (args.keep_commands) {
     config.participant.overrides.command_history = std::max(1, profile.scenario.mission.segments);
+    config.participant.overrides.command_history_uavs =
+        static_cast<std::int32_t>(config.uav_ids.size());
   }
   config.participant.name = args.identity;
   config.participant.security = security.config;

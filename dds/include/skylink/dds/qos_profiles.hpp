@@ -68,6 +68,14 @@ struct QosOverrides {
   // performance.md), and a TRANSIENT_LOCAL reader matches no VOLATILE writer, so the service
   // and every agent must agree.
   std::optional<std::int32_t> command_history;
+  // With command_history, on the writer: the UAVs whose commands it keeps (an agent process's
+  // fleet). The writer then allocates their whole history up front (allocated_samples =
+  // uavs * depth). Fast DDS 2.9 sizes each matched reader's list of the writer's changes
+  // (ReaderProxy) at allocated_samples and grows it one entry at a time past that, so a
+  // reader that matches a kept history of n commands (a restarted service, a standby)
+  // cost O(n^2) copies under the participant's discovery lock: 12,500 commands an agent
+  // process stalled it for tens of seconds and the service expired its UAVs.
+  std::optional<std::int32_t> command_history_uavs;
 };
 
 // Participant QoS from kParticipantProfile plus the flow controller and transport overrides.
