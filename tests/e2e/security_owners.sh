@@ -9,7 +9,7 @@
 set -euo pipefail
 # shellcheck source-path=SCRIPTDIR source=e2e_lib.sh
 source "$(dirname "$0")/e2e_lib.sh"
-e2e_init security_owners 37 "$1" "$2"
+e2e_init security_owners 29 "$1" "$2"
 
 pki="$E2E_TMP/pki"
 bash "$(dirname "$0")/../../scripts/make-pki.sh" --out "$pki" >"$E2E_TMP/make-pki.log" 2>&1 ||
