@@ -48,7 +48,9 @@ service:
   #       (TRANSIENT_LOCAL), so a restarted service, or a standby that starts late, flies
   #       every live flight again to where it is instead of losing it. The agents must keep
   #       their commands (skylink-agent --keep-commands): a VOLATILE command writer does not
-  #       match this reader. Off by default: it costs throughput at 10,000 UAVs
+  #       match this reader. The service then talks UDPv4 only, as with udp_only: a
+  #       service restarted after a crash cannot take over the dead one's shared-memory
+  #       port (Fast DDS 2.9). Off by default: it costs throughput at 10,000 UAVs
   #       (docs/performance.md). Flag: --resume. docs/dds.md "When the service restarts".
   resume: false
 

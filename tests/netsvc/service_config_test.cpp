@@ -207,6 +207,18 @@ service:
   EXPECT_EQ(effective_worker_threads(c), 3);
 }
 
+// A resuming service talks UDPv4 only, so that one restarted after a crash never takes over
+// the dead process's shared-memory port.
+TEST(ServiceConfig, ResumeTalksUdpOnly) {
+  ServiceConfig c;
+  EXPECT_FALSE(effective_udp_only(c));
+  c.resume = true;
+  EXPECT_TRUE(effective_udp_only(c));
+  c.resume = false;
+  c.udp_only = true;
+  EXPECT_TRUE(effective_udp_only(c));
+}
+
 TEST(ServiceConfig, UnknownKeysAreErrors) {
   const ServiceConfigLoad load = parse_service_config_text(R"(
 service:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -317,12 +318,30 @@ struct NetworkService::Impl {
     batch_options.listener = &command_batch_listener;
     command_batch_reader =
         &participant->create_reader(dds::TopicId::speed_command_batch, batch_options);
+    if (config.service.role == ServiceRole::standby) create_speaker_watch();
+  }
+
+  // A standby's reader of registration_status that lets no sample through (it asks for the
+  // answers to a registration writer whose GUID is all zeros: none). It is there for
+  // discovery alone: a Fast DDS 2.9 Discovery Server tells a client only of the endpoints on
+  // topics it has an endpoint of its own on, so without it the standby never saw the
+  // primary's status writer through one, and took over 2 s after it started.
+  void create_speaker_watch() {
+    const std::vector<std::string> parameters = {
+        dds::format_uav_id_range({1, std::numeric_limits<std::uint32_t>::max()}),
+        dds::registrant_filter_parameter(dds::RegistrantOctets{})};
+    dds::ReaderOptions options;
+    options.filtered_topic = &participant->create_filtered_topic(
+        dds::TopicId::registration_status,
+        std::string(dds::kRegistrationStatusTopic) + "/speaker-watch",
+        dds::kUavIdAndRegistrantFilterExpression, parameters, dds::kUavIdFilterClass);
+    speaker_watch = &participant->create_reader(dds::TopicId::registration_status, options);
   }
 
   // Reverse order of creation; no listener runs once delete_reader returned.
   void delete_readers() {
     for (fdds::DataReader** reader :
-         {&command_batch_reader, &command_reader, &registration_reader}) {
+         {&speaker_watch, &command_batch_reader, &command_reader, &registration_reader}) {
       if (*reader == nullptr) continue;
       try {
         participant->delete_reader(**reader);
@@ -379,6 +398,7 @@ struct NetworkService::Impl {
              double) { on_command_batch(b, w, t); }};
   fdds::DataReader* command_reader = nullptr;        // owned by participant
   fdds::DataReader* command_batch_reader = nullptr;  // owned by participant
+  fdds::DataReader* speaker_watch = nullptr;         // owned by participant; a standby's
 
   mutable std::mutex summary_mutex;
   ServiceStats summary_stats;
@@ -422,7 +442,7 @@ void NetworkService::configure() {
     participant_config.qos_file = service.qos_file;
     participant_config.name = "skylink-netsvc";
     participant_config.partition = service.partition;
-    participant_config.overrides.udp_only = service.udp_only;
+    participant_config.overrides.udp_only = effective_udp_only(service);
     participant_config.overrides.fleet_size = kInstanceHeadroom * service.max_uavs;
     if (service.resume) participant_config.overrides.command_history = dds::kResumeReaderDepth;
     participant_config.on_participant = [&s](const dds::ParticipantEvent& event) {
@@ -483,6 +503,11 @@ void NetworkService::configure() {
             service.domain_id, service.partition,
             service.qos_file.empty() ? "embedded" : service.qos_file, clock_name(service.clock),
             effective_worker_threads(service), service.max_uavs, role_name(service.role));
+  if (service.resume && !service.udp_only) {
+    log->info(
+        "resume: on; UDPv4 only, no shared memory (a restarted service cannot take over a "
+        "killed one's shared-memory port)");
+  }
   if (service.role == ServiceRole::standby) {
     log->info(
         "standby: following shard '{}' silently; taking it over when no other service speaks "

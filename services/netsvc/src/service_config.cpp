@@ -430,6 +430,10 @@ int effective_worker_threads(const ServiceConfig& config) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+bool effective_udp_only(const ServiceConfig& config) {
+  return config.udp_only || config.resume;
+}
+
 std::string service_config_to_yaml(const ServiceConfig& c) {
   YAML::Emitter out;
   out << YAML::BeginMap << YAML::Key << kSection << YAML::Value << YAML::BeginMap;

@@ -112,6 +112,12 @@ ServiceConfigLoad load_service_config_file(const std::string& path,
 // worker_threads with 0 resolved to the number of cores (at least 1).
 int effective_worker_threads(const ServiceConfig& config);
 
+// Whether the service talks UDPv4 only: udp_only, or resume. Fast DDS 2.9 cannot reuse a
+// killed process's shared-memory port: a service restarted on the agents' host after a crash
+// got the dead one's port, the agents kept writing to the old segment, and the new service
+// never heard them (docs/dds.md, "When the service restarts").
+bool effective_udp_only(const ServiceConfig& config);
+
 // The effective service section as YAML, every key written, for the start-up log.
 std::string service_config_to_yaml(const ServiceConfig& config);
 
