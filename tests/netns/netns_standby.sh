@@ -1,20 +1,29 @@
 #!/usr/bin/env bash
 # netns_standby: a primary and a hot standby on two "hosts", the primary's host cut off the
-# network mid-flight. Four network namespaces of this test's own:
+# network mid-flight. Network namespaces of this test's own:
 #
 #   sk-primary-<pid>  10.<a>.<b>.1  skylink-netsvc --shard 1-80 (the primary)
 #   sk-standby-<pid>  10.<a>.<b>.2  skylink-netsvc --shard 1-80 --standby
 #   sk-agents-<pid>   10.<a>.<b>.3  skylink-agent --uavs 1-40, later the reference 41-80
+#   sk-ds-<pid>       10.<a>.<b>.4  fast-discovery-server (id 0), discovery-server mode only
 #   sk-sw-<pid>       the "switch": a bridge holding the other end of each host's veth
 #
 # Every program is started through deploy/launch/skylink-launch.sh with --udp-only, as in
-# netns_fleet, so the only way between them is UDP through the bridge. They find each other
-# by simple discovery (multicast over the bridge, as netns_fleet_secured), not through a
-# Discovery Server: a Fast DDS 2.9 Discovery Server tells a client only of the endpoints on
-# topics it has an endpoint of itself, and a standby has none on registration_status, so it
-# would never see the primary speak (docs/dds.md, "Hot standby"). Both services run with the
-# realtime clock (a mission lasts about 5 wall seconds, so the cut lands mid-flight) and
-# --resume; the agent keeps its commands.
+# netns_fleet, so the only way between them is UDP through the bridge. Two modes:
+#
+#   simple (default, netns_standby)  they find each other by simple discovery (multicast over
+#       the bridge, as netns_fleet_secured).
+#   discovery-server (netns_standby_ds)  a Discovery Server runs on a host of its own (so the
+#       cut takes the primary off it too), started by the launcher as in netns_fleet, and
+#       every service and agent gets --discovery 10.<a>.<b>.4:<port>. A Fast DDS 2.9 Discovery
+#       Server tells a client only of the endpoints on topics it has an endpoint of itself:
+#       the standby sees the primary's registration_status writer only through its own
+#       registration_status reader, which takes no sample (docs/dds.md, "Hot standby").
+#       Without it the standby takes over 2 s after it became active, while the primary
+#       speaks, and the test fails before the cut.
+#
+# Both services run with the realtime clock (a mission lasts about 5 wall seconds, so the cut
+# lands mid-flight) and --resume; the agent keeps its commands.
 #
 # Once every UAV flew segment k (a random one of 1-4) on both services, the primary's port on
 # the bridge is taken down: its host is cut off, its process keeps running. A host cut off
@@ -25,10 +34,12 @@
 # afterwards by a reference agent against the standby). At the end the primary, still
 # running on its cut-off host, stops cleanly on SIGTERM and has finished no flight (since
 # start done=0, no `uav=N: done`); the standby finished all 80, logs no error and stops
-# cleanly. Skips (exit 77) when not root or when the namespaces or links cannot be made.
-# Every wait is bounded; the trap stops every process and deletes every namespace and link;
-# logs are printed on failure (NETNS_KEEP=1 keeps the temp dir of a passing run too).
-#   bash netns_standby.sh <skylink-netsvc> <skylink-agent>
+# cleanly. Discovery-server mode also: the launcher reports ROS_DISCOVERY_SERVER for every
+# service and agent, the Discovery Server outlives the agents and exits 0 on SIGINT. Skips
+# (exit 77) when not root or when the namespaces or links cannot be made. Every wait is
+# bounded; the trap stops every process and deletes every namespace and link; logs are
+# printed on failure (NETNS_KEEP=1 keeps the temp dir of a passing run too).
+#   bash netns_standby.sh <skylink-netsvc> <skylink-agent> [simple|discovery-server]
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -38,8 +49,15 @@ source "$here/netns_hosts.sh"
 # shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
 source "$here/../lib/stop_processes.sh"
 scenario="$here/../e2e/config/e2e.yaml"
-(($# == 2)) || { echo "usage: bash netns_standby.sh <skylink-netsvc> <skylink-agent>" >&2; exit 2; }
-readonly name=netns_standby poll_s=0.1 segments=40
+usage="usage: bash netns_standby.sh <skylink-netsvc> <skylink-agent> [simple|discovery-server]"
+(($# == 2 || $# == 3)) || { echo "$usage" >&2; exit 2; }
+mode=${3:-simple}
+case "$mode" in
+simple) name=netns_standby ;;
+discovery-server) name=netns_standby_ds ;;
+*) echo "netns_standby: unknown mode '$mode'; $usage" >&2; exit 2 ;;
+esac
+readonly name mode poll_s=0.1 port=11811 segments=40
 
 skip() {
   echo "SKIP ($name): needs root and ip netns: $*"
@@ -58,6 +76,10 @@ agent=$2
 [[ -r $launcher && -r $scenario ]] || fail "launcher or scenario missing: $launcher $scenario"
 (($(id -u) == 0)) || skip "not root (uid $(id -u))"
 command -v ip >/dev/null || skip "no ip command (Debian package iproute2)"
+if [[ $mode == discovery-server ]]; then
+  command -v fast-discovery-server >/dev/null ||
+    fail "no fast-discovery-server (Debian package fastdds-tools)"
+fi
 # The test gives every connection option itself: none may come from the environment.
 unset ROS_DISCOVERY_SERVER SKYLINK_DISCOVERY SKYLINK_SECURITY_DIR SKYLINK_SECURITY_IDENTITY
 
@@ -65,9 +87,16 @@ id=$$
 ns_primary=sk-primary-$id
 ns_standby=sk-standby-$id
 ns_agents=sk-agents-$id
+ns_ds=sk-ds-$id
 ns_sw=sk-sw-$id
 # 10.a.b.0/24 from the pid, as netns_fleet: isolated namespaces, no clash with a real network.
 net="10.$((64 + (id >> 8) % 128)).$((id % 256))"
+# The hosts in the order of their addresses: the Discovery Server's, when there is one, last.
+hosts=("$ns_primary" "$ns_standby" "$ns_agents")
+if [[ $mode == discovery-server ]]; then
+  hosts+=("$ns_ds")
+  ds_ip=$net.4
+fi
 # The primary is the first host: its veth's peer on the bridge is h1.
 primary_port=h1
 namespaces=()
@@ -86,15 +115,15 @@ show_logs() {
 
 alive() { kill -0 "$1" 2>/dev/null; }
 
-# On exit, whatever the reason: TERM every child, KILL what is left after 10 s and anything
-# else still in our namespaces, delete the links and the namespaces, check that none is left.
+# On exit, whatever the reason: TERM every child (the Discovery Server too: it just dies),
+# KILL what is left after 10 s and anything else still in our namespaces, delete the links
+# and the namespaces, check that none is left.
 cleanup() {
   local rc=$?
   set +e
   trap - EXIT INT TERM
   stop_processes "$name" "$poll_s" "${pids[@]}"
-  netns_hosts_remove "sk-(primary|standby|agents|sw)" "$id" "$ns_sw" "$ns_primary" \
-    "$ns_standby" "$ns_agents" || rc=1
+  netns_hosts_remove "sk-(primary|standby|agents|ds|sw)" "$id" "$ns_sw" "${hosts[@]}" || rc=1
   if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
     echo "$name: PASS; files kept in $tmp (NETNS_KEEP)"
   elif ((rc == 0)); then
@@ -112,7 +141,7 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 # --- the network ---------------------------------------------------------------------------
-netns_hosts_make skip "$ns_sw" "$net" "$ns_primary" "$ns_standby" "$ns_agents"
+netns_hosts_make skip "$ns_sw" "$net" "${hosts[@]}"
 tmp=$(mktemp -d -t "skylink-$name.XXXXXX")
 echo "$name: namespaces ${namespaces[*]} net=$net.0/24 dir=$tmp"
 
@@ -216,15 +245,28 @@ stop_service() {
   grep -qE 'finalized: DDS entities deleted' "$tmp/$2.log" || fail "$3 did not log its clean shutdown"
 }
 
+# connect: how the services and the agents find each other (nothing: simple discovery);
+# watched: the processes that must outlive an agent besides the standby.
+connect=()
+watched=()
+if [[ $mode == discovery-server ]]; then
+  start discovery "$ns_ds" bash "$launcher" discovery --ip "$ds_ip" --port "$port"
+  ds=$last
+  wait_log discovery '### Server is running ###' 10 "$ds"
+  in_namespace "$ds" "$ns_ds" "the discovery server"
+  watched+=("$ds" "the discovery server")
+  connect=(--discovery "$ds_ip:$port")
+fi
+
 # trace: every flown segment is logged; a summary a second.
 service_args=(--config "$scenario" --log-level trace --summary-period 1 --clock realtime
   --time-scale 0.02 --resume)
 start primary "$ns_primary" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
-  --shard 1-80 --udp-only -- "${service_args[@]}"
+  --shard 1-80 "${connect[@]}" --udp-only -- "${service_args[@]}"
 primary=$last
 wait_log primary 'ready: domain=0 ' 30 "$primary"
 start standby "$ns_standby" env SKYLINK_NETSVC_BIN="$netsvc" bash "$launcher" shard \
-  --shard 1-80 --udp-only -- "${service_args[@]}" --standby
+  --shard 1-80 "${connect[@]}" --udp-only -- "${service_args[@]}" --standby
 standby=$last
 wait_log standby 'ready: domain=0 ' 30 "$standby"
 in_namespace "$primary" "$ns_primary" "the primary"
@@ -234,7 +276,7 @@ grep -q "standby: following shard '1-80'" "$tmp/standby.log" || fail "the standb
 # --timeout-s: the UAVs hear nothing between the cut and the standby's takeover.
 agent_args=(--config "$scenario" --seed-base 1 --timeout-s 60 --keep-commands)
 start agent "$ns_agents" env SKYLINK_AGENT_BIN="$agent" bash "$launcher" agents \
-  --uavs 1-40 --udp-only -- "${agent_args[@]}" --out "$tmp/agent"
+  --uavs 1-40 "${connect[@]}" --udp-only -- "${agent_args[@]}" --out "$tmp/agent"
 agent_pid=$last
 wait_log agent 'skylink-launch: role=agents' 10 "$agent_pid"
 in_namespace "$agent_pid" "$ns_agents" "the agent"
@@ -256,7 +298,7 @@ alive "$primary" || fail "the primary ended at the cut"
 
 wait_log standby 'takeover: no other service speaks for shard' 30 "$standby"
 took_over=$SECONDS
-expect_exit "$agent_pid" 90 0 "the agent" "$standby" "the standby"
+expect_exit "$agent_pid" 90 0 "the agent" "$standby" "the standby" "${watched[@]}"
 flown=$SECONDS
 
 # --- checks --------------------------------------------------------------------------------
@@ -274,9 +316,10 @@ gap_s=$(grep -A 3 '"longest_kpi_gap"' "$tmp/agent/fleet.json" |
 
 # The reference: the same 40 rd_seeds, undisturbed (the standby speaks now).
 start reference "$ns_agents" env SKYLINK_AGENT_BIN="$agent" bash "$launcher" agents \
-  --uavs 41-80 --udp-only -- "${agent_args[@]}" --out "$tmp/reference"
+  --uavs 41-80 "${connect[@]}" --udp-only -- "${agent_args[@]}" --out "$tmp/reference"
 reference=$last
-expect_exit "$reference" 90 0 "the reference agent" "$standby" "the standby"
+expect_exit "$reference" 90 0 "the reference agent" "$standby" "the standby" \
+  "${watched[@]}"
 check_flights "$tmp/reference" 41 80
 for ((uav = 1; uav <= 40; ++uav)); do
   cmp -s "$tmp/agent/uav-$uav/segments.csv" "$tmp/reference/uav-$((uav + 40))/segments.csv" ||
@@ -299,6 +342,18 @@ stop_service "$standby" standby "the standby"
 if grep -E '\] \[(error|critical)\]' "$tmp/standby.log"; then
   fail "the standby logged errors (above)"
 fi
+how="" # simple mode's line is today's
+if [[ $mode == discovery-server ]]; then
+  for log in primary standby agent reference; do
+    grep -qE "skylink-launch: role=[a-z]+: ROS_DISCOVERY_SERVER=$ds_ip:$port exec .*--udp-only" \
+      "$tmp/$log.log" ||
+      fail "$log.log: the launcher did not report ROS_DISCOVERY_SERVER=$ds_ip:$port and --udp-only"
+  done
+  alive "$ds" || fail "the discovery server died"
+  kill -INT "$ds" # fast-discovery-server stops cleanly on SIGINT (SIGTERM just kills it)
+  expect_exit "$ds" 10 0 "the discovery server after SIGINT"
+  how=", through a Discovery Server"
+fi
 echo "$name: cut the primary's host off after segment $k; the standby took over" \
   "$((took_over - cut)) s later; 40 UAVs done in $((flown - started)) s, longest wait for a" \
-  "KPI ${gap_s} s"
+  "KPI ${gap_s} s$how"
