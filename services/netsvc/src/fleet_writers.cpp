@@ -156,6 +156,12 @@ FleetWriters::~FleetWriters() {
   }
 }
 
+bool FleetWriters::retag(const std::string& tag) {
+  fdds::DataWriterQos qos = status_->get_qos();
+  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end()));
+  return status_->set_qos(qos) == ReturnCode::RETCODE_OK;
+}
+
 void FleetWriters::on_new_kpi_participant(
     std::function<void(const dds::WriterGuid&, bool batched)> callback) {
   kpi_matches_->set_callback(callback);

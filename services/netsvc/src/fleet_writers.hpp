@@ -28,6 +28,9 @@ class FleetWriters final : public FleetPublisher {
   // registration_status writer's USER_DATA: the services of one shard find the one that
   // speaks for it (shard_speakers.hpp).
   FleetWriters(dds::Participant& participant, Counters& counters, const std::string& speaker_tag);
+  // Sets the registration_status writer's USER_DATA to `tag` (a standby that takes over
+  // becomes a speaker); discovery announces the change. False if Fast DDS refused it.
+  bool retag(const std::string& tag);
   ~FleetWriters() override;
   FleetWriters(const FleetWriters&) = delete;
   FleetWriters& operator=(const FleetWriters&) = delete;

@@ -197,12 +197,18 @@ struct NetworkService::Impl {
     return netsvc::speaker_tag(config.service.partition, config.service.shard_uav_ids);
   }
 
-  // The service's writers: a primary's at configure, a standby's at its takeover. KPIs held
-  // until an agent's reader matched are released on the timer thread, never on the DDS
-  // thread that reports the match. When the timer does not run (inactive, or deactivating),
-  // nothing is held or deactivate() releases it.
-  void create_writers() {
-    writers = std::make_unique<FleetWriters>(*participant, counters, speaker_tag());
+  // The service's writers, made at configure. A primary's speak at once. A standby's stay
+  // silent until its takeover: the outlet does not see them, so nothing is written, and the
+  // status writer carries a standby's tag, which no other standby counts as a speaker. Made
+  // this early, every agent's readers have matched them by the takeover, which then writes
+  // at once, with no discovery round. KPIs held until an agent's reader matched are released
+  // on the timer thread, never on the DDS thread that reports the match. When the timer does
+  // not run (inactive, or deactivating), nothing is held or deactivate() releases it.
+  void create_writers(bool speak_now) {
+    writers = std::make_unique<FleetWriters>(
+        *participant, counters,
+        speak_now ? speaker_tag()
+                  : standby_tag(config.service.partition, config.service.shard_uav_ids));
     writers->on_new_kpi_participant([this](const dds::WriterGuid& reader, bool batched) {
       timer.schedule(Clock::now(), [this, reader, batched] { flight->release(reader, batched); });
     });
@@ -211,6 +217,10 @@ struct NetworkService::Impl {
     writers->set_batch_schedule([this](Clock::time_point due, std::function<void()> task) {
       return timer.schedule(due, std::move(task));
     });
+    if (speak_now) speak();
+  }
+
+  void speak() {
     outlet.writers.store(writers.get(), std::memory_order_release);
     speaking = true;
   }
@@ -234,7 +244,13 @@ struct NetworkService::Impl {
     }
     if (Clock::now() - active_since < kStandbyGrace || speakers->count() > 0) return;
     const auto started = Clock::now();
-    create_writers();
+    if (!writers->retag(speaker_tag())) {
+      logger(kDdsLog)->warn(
+          "takeover: the registration_status writer's USER_DATA could not be set to '{}'; "
+          "another standby of the shard would not see this service speak",
+          speaker_tag());
+    }
+    speak();
     const std::size_t flights = store.reassert_statuses();
     kpis_to_reassert = flights > 0;
     reassert_until = Clock::now() + seconds(config.service.command_deadline_s);
@@ -472,7 +488,7 @@ void NetworkService::configure() {
     s.store.set_limits(limits);
     s.store.set_registrations_pending(&s.registrations_pending);
     s.store.set_flyer([&s](const SegmentTicket& ticket) { s.fly(ticket); });
-    if (service.role == ServiceRole::primary) s.create_writers();
+    s.create_writers(service.role == ServiceRole::primary);
     s.desk =
         std::make_unique<RegistrationDesk>(*s.worlds, s.store, s.counters, registration,
                                            UavIdOwners(service.uav_id_owners), &s.participants);

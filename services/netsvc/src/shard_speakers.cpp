@@ -9,6 +9,11 @@ std::string speaker_tag(const std::string& partition, const std::string& shard_u
          " shard=" + (shard_uav_ids.empty() ? std::string("all") : shard_uav_ids);
 }
 
+std::string standby_tag(const std::string& partition, const std::string& shard_uav_ids) {
+  return "skylink-netsvc-standby partition=" + partition +
+         " shard=" + (shard_uav_ids.empty() ? std::string("all") : shard_uav_ids);
+}
+
 void ShardSpeakers::on_endpoint(const dds::EndpointEvent& event) {
   if (!event.writer || event.topic_name != dds::kRegistrationStatusTopic) return;
   const std::lock_guard lock(mutex_);

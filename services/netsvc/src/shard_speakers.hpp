@@ -2,9 +2,9 @@
 // that speaks (answers registrations, publishes KPIs) has a registration_status writer whose
 // USER_DATA is its speaker tag: "skylink-netsvc partition=<p> shard=<shard_uav_ids>"
 // (FleetWriters). A
-// standby has no writers until it takes over, and takes over when no other live speaker of
-// its shard is left: a killed primary's writers go with its participant, at the end of its
-// participant lease (docs/dds.md, "Hot standby").
+// standby's writers are silent, tagged as a standby's, until it takes over, and it takes
+// over when no other live speaker of its shard is left: a killed primary's writers go with its
+// participant, at the end of its participant lease (docs/dds.md, "Hot standby").
 #pragma once
 
 #include <cstddef>
@@ -18,6 +18,9 @@ namespace skylink::netsvc {
 
 // The USER_DATA of a speaking service's registration_status writer.
 std::string speaker_tag(const std::string& partition, const std::string& shard_uav_ids);
+// The USER_DATA of a standby's silent registration_status writer, before its takeover: not a
+// speaker's, so no other standby counts it.
+std::string standby_tag(const std::string& partition, const std::string& shard_uav_ids);
 
 class ShardSpeakers {
  public:
