@@ -57,8 +57,8 @@ Clock::duration expiry_interval(const ServiceConfig& c) {
 // The store's publisher for the whole life of the service: the writers while configured. The
 // store and the KPI hold outlive the writers, so that stats() and uav_state() can be called
 // at any time; nothing publishes once the writers are gone (the threads are stopped).
-// A silent standby has no writers: what it decides goes nowhere, and no KPI is held for a
-// reader (there is nothing to hold for).
+// A silent standby's outlet has no writers (its own are not given to it until the
+// takeover): what it decides goes nowhere, and no KPI is held for a reader.
 class WritersOutlet final : public FleetPublisher {
  public:
   bool publish(const FleetEvent& event) override {
