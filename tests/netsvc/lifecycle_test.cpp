@@ -150,5 +150,45 @@ TEST(NetsvcLifecycle, RestartedServiceResumesTheLiveAgentsFlight) {
   }
 }
 
+// A restarted service refuses a history it cannot fly, over DDS: the agent's writer kept only
+// its last 2 commands, so the replay starts at segment 2. The flight ends with
+// REASON_RESUME_CONFLICT, whose reason names the missing commands and how far the flight was
+// flown; nothing is guessed (FleetStoreResumeTest has every conflict).
+TEST(NetsvcLifecycle, ARestartedServiceRefusesAHistoryWithoutItsFirstCommands) {
+  const Scenario scenario = small_scenario();
+  NetsvcConfig config = test_config(scenario);
+  config.service.resume = true;
+  TestAgent agent("agent", keep_commands(2));
+  PilotSpec spec{scenario};
+  spec.hold_before = 4;  // commands for segments 0-3 written, 2 and 3 kept
+
+  auto first = start_service(config);
+  ASSERT_TRUE(agent.wait_matched());
+  agent.fly(registration_for(scenario, 5, 11), spec);
+  ASSERT_TRUE(agent.wait_held(5, kWait));
+  first->deactivate();
+  first->shutdown();
+  first.reset();
+  EXPECT_TRUE(agent.wait_status_disposed(5, kWait));
+
+  auto second = start_service(config);
+  const auto refused = agent.wait_status(5, [&](const StatusEvent& e) {
+    return e.valid && !e.status.accepted() &&
+           dds::same_participant(e.writer, second->participant_guid());
+  });
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_EQ(refused->status.reason_code(), msg::REASON_RESUME_CONFLICT);
+  const std::string reason = refused->status.reason().to_string();
+  // Segment 2, or 3 if the agent's command for segment 4 (after the new acceptance) pushed
+  // segment 2 out of its writer before the new service received it.
+  EXPECT_TRUE(reason.find("first command is for segment 2") != std::string::npos ||
+              reason.find("first command is for segment 3") != std::string::npos)
+      << reason;
+  EXPECT_NE(reason.find("never came"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("segments flown: 0 of 6"), std::string::npos) << reason;
+  EXPECT_EQ(second->stats().rejected(msg::REASON_RESUME_CONFLICT), 1u);
+  EXPECT_EQ(second->uav_state(5), UavState::failed);
+}
+
 }  // namespace
 }  // namespace skylink::netsvc::testing

@@ -86,13 +86,13 @@ dds::WriterQosEdit keep_all_commands() {
   };
 }
 
-dds::WriterQosEdit keep_commands() {
-  return [](eprosima::fastdds::dds::DataWriterQos& qos) {
+dds::WriterQosEdit keep_commands(std::int32_t depth) {
+  return [depth](eprosima::fastdds::dds::DataWriterQos& qos) {
     qos.durability().kind = eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
     qos.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 200;
-    qos.resource_limits().max_samples_per_instance = 200;
-    qos.resource_limits().max_samples = qos.resource_limits().max_instances * 200;
+    qos.history().depth = depth;
+    qos.resource_limits().max_samples_per_instance = depth;
+    qos.resource_limits().max_samples = qos.resource_limits().max_instances * depth;
   };
 }
 

@@ -40,7 +40,7 @@ std::vector<msg::LinkKpi> fly_by_hand(TestAgent& agent, const msg::Registration&
 dds::WriterQosEdit keep_all_commands();
 // The command writer of an agent that keeps its commands (skylink-agent --keep-commands), for
 // a service with service.resume.
-dds::WriterQosEdit keep_commands();
+dds::WriterQosEdit keep_commands(std::int32_t depth = 200);
 
 // A configured and activated service.
 std::unique_ptr<NetworkService> start_service(const NetsvcConfig& config);
