@@ -41,6 +41,9 @@ TEST(ContentFilter, EachFilteredReaderGetsOnlyItsUav) {
   TestWriter<msg::LinkKpi> writer(*service);
   writer.init();
   ASSERT_TRUE(writer.wait_discovery(3));
+  // Both sides matched: a VOLATILE reader that matches the writer only after the first
+  // samples went out does not get them.
+  for (auto* reader : {&reader_3, &reader_5, &everything}) ASSERT_TRUE(reader->wait_discovery(1));
 
   // The filtered UAVs go last. Delivery from one reliable writer is in order, so a reader
   // whose filter let other UAVs through would see those first and fail below.
@@ -82,6 +85,8 @@ TEST(ContentFilter, TheUavIdClassPassesExactlyItsRanges) {
   TestWriter<msg::LinkKpi> writer(*service);
   writer.init();
   ASSERT_TRUE(writer.wait_discovery(2));
+  ASSERT_TRUE(filtered.wait_discovery(1));
+  ASSERT_TRUE(everything.wait_discovery(1));
 
   for (std::uint32_t uav = 0; uav < kUavs; ++uav) {
     ASSERT_EQ(writer.send(make_kpi(uav, 0)), ReturnCode_t::RETCODE_OK);

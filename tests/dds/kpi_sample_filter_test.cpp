@@ -137,6 +137,10 @@ TEST(KpiSampleOverDds, TheReaderGetsExactlyTheSampleAndANewNTakesEffect) {
   testing::TestWriter<msg::LinkKpi> writer(*service);
   writer.init();
   ASSERT_TRUE(writer.wait_discovery(2));
+  // Both sides matched: a VOLATILE reader that matches the writer only after the first
+  // samples went out does not get them.
+  ASSERT_TRUE(sample_reader.wait_discovery(1));
+  ASSERT_TRUE(everything.wait_discovery(1));
   std::vector<std::pair<std::uint32_t, std::uint32_t>> expected;
   for (std::uint32_t seg = 0; seg < 6; ++seg) {
     for (std::uint32_t uav = 1; uav <= 5; ++uav) {
