@@ -15,30 +15,20 @@
 #   bash standby_killed.sh <skylink-netsvc> <skylink-agent>
 set -euo pipefail
 source "$(dirname "$0")/e2e_lib.sh"
+# shellcheck source-path=SCRIPTDIR source=standby_lib.sh
+source "$(dirname "$0")/standby_lib.sh"
 e2e_init standby_killed 26 "$1" "$2"
 
-service_flags=(--clock realtime --time-scale 0.02 --summary-period 1 --log-level trace --resume)
-e2e_start_service primary "${service_flags[@]}"
-primary=$E2E_LAST_PID
-e2e_start_service standby "${service_flags[@]}" --standby
-standby=$E2E_LAST_PID
-grep -q 'standby: following shard' "$E2E_TMP/standby.log" || e2e_fail "the standby did not say so"
-
-e2e_start_agent agent 1-50 --seed-base 1 --timeout-s 90 --keep-commands
-agent=$E2E_LAST_PID
-# The kill: once every UAV flew segment k, a random one of 1-4, on both services.
-k=$((1 + RANDOM % 4))
-e2e_wait_uavs "$E2E_TMP/primary.log" 1 50 "\\] uav=%d seg=$k: flown " 60 "$agent"
-e2e_wait_uavs "$E2E_TMP/standby.log" 1 50 "\\] uav=%d seg=$k: flown " 10 "$agent"
-if grep -q 'takeover:' "$E2E_TMP/standby.log"; then
-  e2e_fail "the standby took over while the primary was alive"
-fi
+standby_start_pair
+primary=$STANDBY_PRIMARY
+standby=$STANDBY_STANDBY
+standby_start_fleet
+agent=$STANDBY_AGENT
+standby_wait_mid_flight
 kill -KILL "$standby"
 e2e_expect_exit "$standby" 10 $((128 + 9)) "the killed standby"
 e2e_expect_gone "$standby" "the killed standby"
-if grep -qE '\] uav=([1-9]|[1-4][0-9]|50): done$' "$E2E_TMP/primary.log"; then
-  e2e_fail "a UAV finished before the kill; the test proves nothing"
-fi
+standby_expect_none_done "$E2E_TMP/primary.log"
 
 e2e_expect_exit "$agent" 120 0 "the agent"
 e2e_check_outputs "$E2E_TMP/agent" 1 50
@@ -50,19 +40,12 @@ fi
 if grep -q 'flying the mission again from segment 0' "$E2E_TMP/agent.log"; then
   e2e_fail "the agent restarted a flight from segment 0"
 fi
-resumes=$(sed -nE 's/^  "resumes": ([0-9]+),?$/\1/p' "$E2E_TMP/agent/fleet.json")
+resumes=$(standby_resumes)
 [[ $resumes == 0 ]] || e2e_fail "fleet.json: resumes=$resumes, not 0 (the primary never went)"
 e2e_alive "$primary" || e2e_fail "the primary ended while the agent flew"
 
 # The reference: the same 50 rd_seeds, undisturbed (the primary alone).
-e2e_start_agent reference 51-100 --seed-base 1 --timeout-s 60 --keep-commands
-reference=$E2E_LAST_PID
-e2e_expect_exit "$reference" 120 0 "the reference agent"
-e2e_check_outputs "$E2E_TMP/reference" 51 100
-for id in $(seq 1 50); do
-  cmp -s "$E2E_TMP/agent/uav-$id/segments.csv" "$E2E_TMP/reference/uav-$((id + 50))/segments.csv" ||
-    e2e_fail "uav=$id: segments.csv differs from the undisturbed flight (uav=$((id + 50)))"
-done
+standby_expect_reference
 
 e2e_stop_service "$primary" primary
 e2e_expect_totals primary 100 0 0
@@ -71,4 +54,4 @@ e2e_last_summary primary | grep -qE "$E2E_NO_DROPS" ||
 if grep -E '\] \[(error|critical)\]' "$E2E_TMP/primary.log"; then
   e2e_fail "the primary logged errors (above)"
 fi
-echo "killed the standby after segment $k; the primary flew all 100 missions, none resumed"
+echo "killed the standby after segment $STANDBY_K; the primary flew all 100 missions, none resumed"

@@ -45,6 +45,8 @@ launcher="$here/../../deploy/launch/skylink-launch.sh"
 source "$here/netns_hosts.sh"
 # shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
 source "$here/../lib/stop_processes.sh"
+# shellcheck source-path=SCRIPTDIR source=netns_lib.sh
+source "$here/netns_lib.sh"
 make_pki="$here/../../scripts/make-pki.sh"
 scenario="$here/../e2e/config/e2e.yaml"
 usage="usage: bash netns_fleet.sh <skylink-netsvc> <skylink-agent> [discovery-server|secured]"
@@ -56,16 +58,6 @@ secured) name=netns_fleet_secured ;;
 *) echo "netns_fleet: unknown mode '$mode'; $usage" >&2; exit 2 ;;
 esac
 readonly name mode poll_s=0.1 port=11811 segments=40
-
-skip() {
-  echo "SKIP ($name): needs root and ip netns: $*"
-  exit 77
-}
-fail() {
-  echo "FAIL ($name): $*" >&2
-  show_logs
-  exit 1
-}
 
 netsvc=$1
 agent=$2
@@ -98,41 +90,9 @@ namespaces=()
 pids=()
 tmp=""
 
-show_logs() {
-  local log
-  [[ -n $tmp ]] || return 0
-  for log in "$tmp"/*.log; do
-    [[ -e $log ]] || continue
-    echo "----- tail of $(basename "$log") -----" >&2
-    tail -n 40 "$log" >&2
-  done
-}
-
-alive() { kill -0 "$1" 2>/dev/null; }
-
-# On exit, whatever the reason: TERM (the discovery server: INT) every child, KILL what is
-# left after 10 s and anything else still in our namespaces, delete the links and the
-# namespaces, check that none is left.
-cleanup() {
-  local rc=$?
-  set +e
-  trap - EXIT INT TERM
-  stop_processes "$name" "$poll_s" "${pids[@]}"
-  netns_hosts_remove "sk-(ds|svc|agents|sw)" "$id" "$ns_sw" "$ns_ds" "$ns_svc" "$ns_agents" ||
-    rc=1
-  if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
-    echo "$name: PASS; files kept in $tmp (NETNS_KEEP)"
-  elif ((rc == 0)); then
-    [[ -n $tmp ]] && rm -rf "$tmp"
-    echo "$name: PASS"
-  elif ((rc == 77)); then
-    [[ -n $tmp ]] && rm -rf "$tmp"
-  elif [[ -n $tmp ]]; then
-    echo "$name: failed (exit $rc); files kept in $tmp" >&2
-  fi
-  exit "$rc"
-}
-trap cleanup EXIT
+netns_prefix="sk-(ds|svc|agents|sw)"
+netns_made=("$ns_sw" "$ns_ds" "$ns_svc" "$ns_agents")
+trap netns_cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
@@ -142,56 +102,6 @@ trap 'exit 143' TERM
 netns_hosts_make skip "$ns_sw" "$net" "$ns_ds" "$ns_svc" "$ns_agents"
 tmp=$(mktemp -d -t "skylink-$name.XXXXXX")
 echo "$name: namespaces ${namespaces[*]} net=$net.0/24 dir=$tmp"
-
-# --- the processes -------------------------------------------------------------------------
-# start <log name> <namespace> <command...>: in the namespace, in the background, output in
-# $tmp/<log name>.log; `ip netns exec`, `env` and the launcher all exec, so the pid ($last)
-# is the program's own.
-start() {
-  local log="$tmp/$1.log" ns=$2
-  shift 2
-  ip netns exec "$ns" "$@" >"$log" 2>&1 &
-  last=$!
-  pids+=("$last")
-}
-
-# wait_log <log name> <extended regex> <seconds> <pid>: until a line matches; fails at the
-# deadline or when the process ends first.
-wait_log() {
-  local file="$tmp/$1.log" deadline=$((SECONDS + $3))
-  until grep -qE -- "$2" "$file" 2>/dev/null; do
-    alive "$4" || grep -qE -- "$2" "$file" || fail "$1 (pid $4) ended before /$2/"
-    ((SECONDS < deadline)) || fail "no line /$2/ in $1.log within $3 s"
-    sleep "$poll_s"
-  done
-}
-
-# expect_exit <pid> <seconds> <code> <what> [<pid> <name>]...: the process ends within the
-# time, with the code; fails at once if one of the other processes named ends first.
-expect_exit() {
-  local pid=$1 deadline=$((SECONDS + $2)) code=0 expected=$3 what=$4 i watched=("${@:5}")
-  while alive "$pid"; do
-    for ((i = 0; i < ${#watched[@]}; i += 2)); do
-      alive "${watched[i]}" && continue
-      wait "${watched[i]}" && code=0 || code=$?
-      fail "${watched[i + 1]} (pid ${watched[i]}) ended with exit $code while $what ran" \
-        "$( ((code == 139)) && echo "(SIGSEGV; a Discovery Server of Fast DDS 2.9 crashes on" \
-          "TypeObjects of types with a sequence of structs: docs/deploy.md)")"
-    done
-    ((SECONDS < deadline)) || fail "$what (pid $pid) still running after $2 s"
-    sleep "$poll_s"
-  done
-  wait "$pid" || code=$?
-  ((code == expected)) || fail "$what exited $code, expected $expected"
-}
-
-# in_namespace <pid> <namespace> <what>: the process runs in that namespace (call it once the
-# process has logged something: until `ip netns exec` switched, it runs in the host's).
-in_namespace() {
-  local actual
-  actual=$(ip netns identify "$1" 2>/dev/null || true)
-  [[ $actual == "$2" ]] || fail "$3 (pid $1) runs in namespace '$actual', not $2"
-}
 
 # expect_launcher_exit <code> <what> <launcher args...>: a dry run of the launcher exits so.
 expect_launcher_exit() {

@@ -48,6 +48,8 @@ launcher="$here/../../deploy/launch/skylink-launch.sh"
 source "$here/netns_hosts.sh"
 # shellcheck source-path=SCRIPTDIR source=../lib/stop_processes.sh
 source "$here/../lib/stop_processes.sh"
+# shellcheck source-path=SCRIPTDIR source=netns_lib.sh
+source "$here/netns_lib.sh"
 scenario="$here/../e2e/config/e2e.yaml"
 usage="usage: bash netns_standby.sh <skylink-netsvc> <skylink-agent> [simple|discovery-server]"
 (($# == 2 || $# == 3)) || { echo "$usage" >&2; exit 2; }
@@ -58,16 +60,6 @@ discovery-server) name=netns_standby_ds ;;
 *) echo "netns_standby: unknown mode '$mode'; $usage" >&2; exit 2 ;;
 esac
 readonly name mode poll_s=0.1 port=11811 segments=40
-
-skip() {
-  echo "SKIP ($name): needs root and ip netns: $*"
-  exit 77
-}
-fail() {
-  echo "FAIL ($name): $*" >&2
-  show_logs
-  exit 1
-}
 
 netsvc=$1
 agent=$2
@@ -103,40 +95,9 @@ namespaces=()
 pids=()
 tmp=""
 
-show_logs() {
-  local log
-  [[ -n $tmp ]] || return 0
-  for log in "$tmp"/*.log; do
-    [[ -e $log ]] || continue
-    echo "----- tail of $(basename "$log") -----" >&2
-    tail -n 40 "$log" >&2
-  done
-}
-
-alive() { kill -0 "$1" 2>/dev/null; }
-
-# On exit, whatever the reason: TERM every child (the Discovery Server too: it just dies),
-# KILL what is left after 10 s and anything else still in our namespaces, delete the links
-# and the namespaces, check that none is left.
-cleanup() {
-  local rc=$?
-  set +e
-  trap - EXIT INT TERM
-  stop_processes "$name" "$poll_s" "${pids[@]}"
-  netns_hosts_remove "sk-(primary|standby|agents|ds|sw)" "$id" "$ns_sw" "${hosts[@]}" || rc=1
-  if ((rc == 0)) && [[ -n ${NETNS_KEEP:-} ]]; then
-    echo "$name: PASS; files kept in $tmp (NETNS_KEEP)"
-  elif ((rc == 0)); then
-    [[ -n $tmp ]] && rm -rf "$tmp"
-    echo "$name: PASS"
-  elif ((rc == 77)); then
-    [[ -n $tmp ]] && rm -rf "$tmp"
-  elif [[ -n $tmp ]]; then
-    echo "$name: failed (exit $rc); files kept in $tmp" >&2
-  fi
-  exit "$rc"
-}
-trap cleanup EXIT
+netns_prefix="sk-(primary|standby|agents|ds|sw)"
+netns_made=("$ns_sw" "${hosts[@]}")
+trap netns_cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
@@ -144,29 +105,6 @@ trap 'exit 143' TERM
 netns_hosts_make skip "$ns_sw" "$net" "${hosts[@]}"
 tmp=$(mktemp -d -t "skylink-$name.XXXXXX")
 echo "$name: namespaces ${namespaces[*]} net=$net.0/24 dir=$tmp"
-
-# --- the processes -------------------------------------------------------------------------
-# start <log name> <namespace> <command...>: in the namespace, in the background, output in
-# $tmp/<log name>.log; `ip netns exec`, `env` and the launcher all exec, so the pid ($last)
-# is the program's own.
-start() {
-  local log="$tmp/$1.log" ns=$2
-  shift 2
-  ip netns exec "$ns" "$@" >"$log" 2>&1 &
-  last=$!
-  pids+=("$last")
-}
-
-# wait_log <log name> <extended regex> <seconds> <pid>: until a line matches; fails at the
-# deadline or when the process ends first.
-wait_log() {
-  local file="$tmp/$1.log" deadline=$((SECONDS + $3))
-  until grep -qE -- "$2" "$file" 2>/dev/null; do
-    alive "$4" || grep -qE -- "$2" "$file" || fail "$1 (pid $4) ended before /$2/"
-    ((SECONDS < deadline)) || fail "no line /$2/ in $1.log within $3 s"
-    sleep "$poll_s"
-  done
-}
 
 # missing_uavs <log name> <first> <last> <format with %d>: the ids among first..last that
 # have no line matching the regex printf(format, id).
@@ -190,31 +128,6 @@ wait_uavs() {
     ((SECONDS < deadline)) || fail "$1.log: no /$4/ within $5 s for uavs $missing"
     sleep "$poll_s"
   done
-}
-
-# expect_exit <pid> <seconds> <code> <what> [<pid> <name>]...: the process ends within the
-# time, with the code; fails at once if one of the other processes named ends first.
-expect_exit() {
-  local pid=$1 deadline=$((SECONDS + $2)) code=0 expected=$3 what=$4 i watched=("${@:5}")
-  while alive "$pid"; do
-    for ((i = 0; i < ${#watched[@]}; i += 2)); do
-      alive "${watched[i]}" && continue
-      wait "${watched[i]}" && code=0 || code=$?
-      fail "${watched[i + 1]} (pid ${watched[i]}) ended with exit $code while $what ran"
-    done
-    ((SECONDS < deadline)) || fail "$what (pid $pid) still running after $2 s"
-    sleep "$poll_s"
-  done
-  wait "$pid" || code=$?
-  ((code == expected)) || fail "$what exited $code, expected $expected"
-}
-
-# in_namespace <pid> <namespace> <what>: the process runs in that namespace (call it once the
-# process has logged something: until `ip netns exec` switched, it runs in the host's).
-in_namespace() {
-  local actual
-  actual=$(ip netns identify "$1" 2>/dev/null || true)
-  [[ $actual == "$2" ]] || fail "$3 (pid $1) runs in namespace '$actual', not $2"
 }
 
 # check_flights <out dir> <first> <last>: a summary.json of every segment and a segments.csv
