@@ -19,12 +19,7 @@ source "$(dirname "$0")/e2e_lib.sh"
 source "$(dirname "$0")/standby_lib.sh"
 e2e_init standby_killed 26 "$1" "$2"
 
-standby_start_pair
-primary=$STANDBY_PRIMARY
-standby=$STANDBY_STANDBY
-standby_start_fleet
-agent=$STANDBY_AGENT
-standby_wait_mid_flight
+standby_fly_mid_flight
 kill -KILL "$standby"
 e2e_expect_exit "$standby" 10 $((128 + 9)) "the killed standby"
 e2e_expect_gone "$standby" "the killed standby"

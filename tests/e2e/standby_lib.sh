@@ -11,29 +11,23 @@
 STANDBY_SERVICE_FLAGS=(--clock realtime --time-scale 0.02 --summary-period 1 --log-level trace
   --resume)
 
-# standby_start_pair: the primary and the standby; pids in STANDBY_PRIMARY, STANDBY_STANDBY.
-standby_start_pair() {
+# standby_fly_mid_flight: starts the primary, the standby and the agent of UAVs 1-50
+# (commands kept), and waits until every UAV flew segment k, a random one of 1-4, on both
+# services, the standby not having taken over. Sets `primary`, `standby` and `agent` (pids)
+# and STANDBY_K. --timeout-s: the UAVs hear nothing from a killed service until another one
+# answers.
+standby_fly_mid_flight() {
   e2e_start_service primary "${STANDBY_SERVICE_FLAGS[@]}"
-  STANDBY_PRIMARY=$E2E_LAST_PID
+  primary=$E2E_LAST_PID
   e2e_start_service standby "${STANDBY_SERVICE_FLAGS[@]}" --standby
-  STANDBY_STANDBY=$E2E_LAST_PID
+  standby=$E2E_LAST_PID
   grep -q 'standby: following shard' "$E2E_TMP/standby.log" ||
     e2e_fail "the standby did not say so"
-}
-
-# standby_start_fleet: the agent of UAVs 1-50, commands kept; pid in STANDBY_AGENT.
-# --timeout-s: the UAVs hear nothing from a killed service until another one answers.
-standby_start_fleet() {
   e2e_start_agent agent 1-50 --seed-base 1 --timeout-s 90 --keep-commands
-  STANDBY_AGENT=$E2E_LAST_PID
-}
-
-# standby_wait_mid_flight: until every UAV flew segment k, a random one of 1-4, on both
-# services, and the standby has not taken over; k in STANDBY_K.
-standby_wait_mid_flight() {
+  agent=$E2E_LAST_PID
   STANDBY_K=$((1 + RANDOM % 4))
-  e2e_wait_uavs "$E2E_TMP/primary.log" 1 50 "\\] uav=%d seg=$STANDBY_K: flown " 60 "$STANDBY_AGENT"
-  e2e_wait_uavs "$E2E_TMP/standby.log" 1 50 "\\] uav=%d seg=$STANDBY_K: flown " 10 "$STANDBY_AGENT"
+  e2e_wait_uavs "$E2E_TMP/primary.log" 1 50 "\\] uav=%d seg=$STANDBY_K: flown " 60 "$agent"
+  e2e_wait_uavs "$E2E_TMP/standby.log" 1 50 "\\] uav=%d seg=$STANDBY_K: flown " 10 "$agent"
   if grep -q 'takeover:' "$E2E_TMP/standby.log"; then
     e2e_fail "the standby took over while the primary was alive"
   fi
