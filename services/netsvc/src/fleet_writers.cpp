@@ -114,7 +114,7 @@ class FleetWriters::KpiMatches final : public fdds::DataWriterListener {
 };
 
 FleetWriters::FleetWriters(dds::Participant& participant, Counters& counters,
-                           const std::string& speaker_tag)
+                           const std::string& tag)
     : participant_(participant),
       counters_(counters),
       kpi_matches_(std::make_unique<KpiMatches>(dds::kLinkKpiTopic, false)),
@@ -125,9 +125,8 @@ FleetWriters::FleetWriters(dds::Participant& participant, Counters& counters,
           },
           [this](const BatchKey& b) { dispose_batch(b); }, msg::MAX_BATCH_UAVS) {
   dds::WriterOptions status_options = writer_options();
-  status_options.edit_qos = [&speaker_tag](fdds::DataWriterQos& qos) {
-    qos.user_data().data_vec(
-        std::vector<eprosima::fastrtps::rtps::octet>(speaker_tag.begin(), speaker_tag.end()));
+  status_options.edit_qos = [&tag](fdds::DataWriterQos& qos) {
+    qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(tag.begin(), tag.end()));
   };
   status_ = &participant_.create_writer(dds::TopicId::registration_status, status_options);
   try {

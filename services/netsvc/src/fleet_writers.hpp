@@ -24,10 +24,10 @@ namespace skylink::netsvc {
 
 class FleetWriters final : public FleetPublisher {
  public:
-  // Throws std::runtime_error when a writer cannot be created. `speaker_tag` goes into the
-  // registration_status writer's USER_DATA: the services of one shard find the one that
-  // speaks for it (shard_speakers.hpp).
-  FleetWriters(dds::Participant& participant, Counters& counters, const std::string& speaker_tag);
+  // Throws std::runtime_error when a writer cannot be created. `tag` goes into the
+  // registration_status writer's USER_DATA: a speaker's tag, by which the services of one
+  // shard find the one that speaks for it, or a silent standby's (shard_speakers.hpp).
+  FleetWriters(dds::Participant& participant, Counters& counters, const std::string& tag);
   // Sets the registration_status writer's USER_DATA to `tag` (a standby that takes over
   // becomes a speaker); discovery announces the change. False if Fast DDS refused it.
   bool retag(const std::string& tag);
