@@ -43,4 +43,13 @@ msg::RegistrationStatus rejected_status(const StatusKey& key, std::uint16_t reas
   return status;
 }
 
+msg::RegistrationStatus writer_heard_status(const WriterGuid& registration_writer) {
+  return rejected_status({msg::WRITER_HEARD_UAV_ID, registration_writer}, msg::REASON_WRITER_HEARD,
+                         "the service reads this writer's registrations");
+}
+
+bool is_writer_heard(const msg::RegistrationStatus& status) {
+  return status.uav_id() == msg::WRITER_HEARD_UAV_ID;
+}
+
 }  // namespace skylink::dds

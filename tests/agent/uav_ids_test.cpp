@@ -19,7 +19,7 @@ TEST(UavIds, ParsesIdsAndRangesInAscendingOrder) {
   EXPECT_EQ(parse_uav_ids("1-4"), ids({1, 2, 3, 4}));
   EXPECT_EQ(parse_uav_ids("7-7"), ids({7}));
   EXPECT_EQ(parse_uav_ids("20, 1-3 ,9"), ids({1, 2, 3, 9, 20}));
-  EXPECT_EQ(parse_uav_ids("0,4294967295"), ids({0, 4294967295U}));
+  EXPECT_EQ(parse_uav_ids("0,4294967294"), ids({0, 4294967294U}));
   // 10 + 1 + 11 ids.
   const auto many = parse_uav_ids("1-10,20,30-40");
   EXPECT_EQ(many.size(), 22U);
@@ -55,6 +55,8 @@ TEST(UavIds, RejectsBadListsWithClearErrors) {
   expect_error("+5", "+5", "comma-separated uint32 ids");
   expect_error("1.5", "1.5", "comma-separated uint32 ids");
   expect_error("4294967296", "4294967296", "comma-separated uint32 ids");
+  expect_error("4294967295", "4294967295", "up to 4294967294");
+  expect_error("4294967290-4294967295", "4294967290-4294967295", "up to 4294967294");
   expect_error("1-10001", "1-10001 (10001 UAVs)", "at most 10000");
 }
 
@@ -99,6 +101,21 @@ TEST(UavFilter, TooManyRunsFallBackToTheBoundingRange) {
   EXPECT_EQ(f.parameters, (std::vector<std::string>{"1-7"}));
   EXPECT_FALSE(f.exact);
   EXPECT_TRUE(make_uav_filter(ids({1, 3, 5, 7}), 4).exact);
+}
+
+// The status filter lets the service's hello through (status.idl), and only our writer's.
+TEST(UavFilter, TheStatusFilterPassesTheHelloAndNamesOurWriter) {
+  dds::RegistrantOctets writer{};
+  writer[0] = 0x01;
+  writer[15] = 0xab;
+  const UavFilter f = make_status_filter(parse_uav_ids("1-3,7"), writer);
+  EXPECT_EQ(f.expression, "uav_id registration_writer");
+  ASSERT_EQ(f.parameters.size(), 4u);
+  EXPECT_EQ(f.parameters[0], "1-3");
+  EXPECT_EQ(f.parameters[1], "7");
+  EXPECT_EQ(f.parameters[2], "4294967295");
+  EXPECT_EQ(f.parameters[3], dds::registrant_filter_parameter(writer));
+  EXPECT_TRUE(f.exact);
 }
 
 TEST(SeedRule, TheIthIdOfTheListFliesSeedBasePlusI) {

@@ -67,5 +67,19 @@ TEST(StatusTranslation, TheRegistrationWriterKeyIsTheWireGuid) {
   EXPECT_EQ(status_key_sample(StatusKey{9, guid}).registration_writer(), octets);
 }
 
+// The hello names the writer it answers and no UAV; an answer is never taken for one.
+TEST(StatusTranslation, TheHelloIsKeyedByTheReservedIdAndTheWriter) {
+  const msg::RegistrationStatus hello = writer_heard_status(some_writer());
+  EXPECT_EQ(hello.uav_id(), 4294967295u);
+  EXPECT_EQ(registration_writer_of(hello), some_writer());
+  EXPECT_FALSE(hello.accepted());
+  EXPECT_EQ(hello.reason_code(), msg::REASON_WRITER_HEARD);
+  EXPECT_EQ(hello.segments(), 0u);
+  EXPECT_TRUE(is_writer_heard(hello));
+  EXPECT_FALSE(is_writer_heard(accepted_status(StatusKey{17, some_writer()}, MissionEcho{})));
+  EXPECT_FALSE(is_writer_heard(
+      rejected_status(StatusKey{4294967294u, some_writer()}, msg::REASON_CAPACITY, "full")));
+}
+
 }  // namespace
 }  // namespace skylink::dds

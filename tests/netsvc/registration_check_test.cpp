@@ -86,6 +86,20 @@ TEST(RegistrationCheck, NotFiniteFieldsAreNamed) {
   EXPECT_THAT(fields(r), ElementsAre("registration.path_length_m"));
 }
 
+// 2^32 - 1 keys the service's hello to a registration writer (status.idl): no UAV has it.
+TEST(RegistrationCheck, TheHellosUavIdIsRefused) {
+  msg::Registration r = good_registration(base_scenario());
+  r.uav_id(4294967295u);
+  const RegistrationCheck check = check_registration(r, base_scenario());
+  ASSERT_EQ(check.errors.size(), 1u);
+  EXPECT_EQ(check.errors[0].field, "registration.uav_id");
+  EXPECT_EQ(check.errors[0].value, "4294967295");
+  EXPECT_EQ(check.errors[0].allowed,
+            "[0, 4294967294] (4294967295 is the service's hello, status.idl)");
+  r.uav_id(4294967294u);
+  EXPECT_TRUE(check_registration(r, base_scenario()).ok());
+}
+
 TEST(RegistrationCheck, AltitudeIsInTheModelRange) {
   msg::Registration r = good_registration(base_scenario());
   for (const double bad : {20.0, 22.5, 301.0, -150.0}) {

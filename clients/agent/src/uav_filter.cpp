@@ -4,6 +4,7 @@
 
 #include "skylink/agent/uav_ids.hpp"
 #include "skylink/dds/uav_id_filter.hpp"
+#include "skylink/status.h"
 
 namespace skylink::agent {
 
@@ -23,8 +24,10 @@ UavFilter make_uav_filter(const std::vector<std::uint32_t>& ascending_ids,
 
 UavFilter make_status_filter(const std::vector<std::uint32_t>& ascending_ids,
                              const dds::RegistrantOctets& registrant) {
-  UavFilter filter = make_uav_filter(ascending_ids, kMaxFilterParameters - 1);
+  UavFilter filter = make_uav_filter(ascending_ids, kMaxFilterParameters - 2);
   filter.expression = dds::kUavIdAndRegistrantFilterExpression;
+  filter.parameters.push_back(
+      dds::format_uav_id_range({msg::WRITER_HEARD_UAV_ID, msg::WRITER_HEARD_UAV_ID}));
   filter.parameters.push_back(dds::registrant_filter_parameter(registrant));
   return filter;
 }

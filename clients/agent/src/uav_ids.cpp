@@ -12,7 +12,10 @@ namespace skylink::agent {
 namespace {
 
 constexpr const char* kAllowed =
-    "comma-separated uint32 ids and ranges a-b with a <= b, e.g. 1-10,20,30-40, no overlaps";
+    "comma-separated uint32 ids up to 4294967294 and ranges a-b with a <= b, e.g. "
+    "1-10,20,30-40, no overlaps";
+// 2^32 - 1 is the uav_id of the service's hello (status.idl WRITER_HEARD_UAV_ID), no UAV's.
+constexpr std::uint64_t kLargestUavId = std::numeric_limits<std::uint32_t>::max() - 1;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -20,7 +23,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-// A whole item of decimal digits that fits uint32; nothing else ("+1", "1e3", "0x10" fail).
+// A whole item of decimal digits up to kLargestUavId; nothing else ("+1", "1e3", "0x10" fail).
 std::optional<std::uint32_t> parse_id(std::string_view text) {
   text = trim(text);
   if (text.empty() ||
@@ -29,8 +32,7 @@ std::optional<std::uint32_t> parse_id(std::string_view text) {
   }
   std::uint64_t value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() ||
-      value > std::numeric_limits<std::uint32_t>::max()) {
+  if (ec != std::errc() || end != text.data() + text.size() || value > kLargestUavId) {
     return std::nullopt;
   }
   return static_cast<std::uint32_t>(value);

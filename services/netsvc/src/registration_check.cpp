@@ -8,6 +8,7 @@
 #include <string>
 
 #include "skylink/config/validate_scenario.hpp"
+#include "skylink/status.h"
 
 namespace skylink::netsvc {
 
@@ -229,6 +230,11 @@ RegistrationCheck check_registration(const msg::Registration& sample, const Scen
     errors.push_back(std::move(e));
   }
   const bool waypoints_representable = sample.waypoints().size() <= msg::MAX_WAYPOINTS;
+  if (sample.uav_id() == msg::WRITER_HEARD_UAV_ID) {
+    errors.push_back({name("uav_id"), std::to_string(sample.uav_id()),
+                      fmt::format("[0, {}] ({} is the service's hello, status.idl)",
+                                  msg::WRITER_HEARD_UAV_ID - 1, msg::WRITER_HEARD_UAV_ID)});
+  }
   check_uav(sample, limits, errors);
   double path_length_m = std::nan("");
   if (waypoints_representable) {

@@ -36,6 +36,13 @@ msg::RegistrationStatus accepted_status(const StatusKey& key, const MissionEcho&
 msg::RegistrationStatus rejected_status(const StatusKey& key, std::uint16_t reason_code,
                                         const std::string& reason);
 
+// The service's hello to a registration writer (status.idl): keyed (WRITER_HEARD_UAV_ID,
+// `registration_writer`), accepted = false, REASON_WRITER_HEARD, the echo fields 0.
+msg::RegistrationStatus writer_heard_status(const WriterGuid& registration_writer);
+
+// Whether a status is a hello rather than an answer to a registration.
+bool is_writer_heard(const msg::RegistrationStatus& status);
+
 // A sample holding only the key, for unregister_instance.
 msg::RegistrationStatus status_key_sample(const StatusKey& key);
 

@@ -30,9 +30,9 @@ struct UavFilter {
 UavFilter make_uav_filter(const std::vector<std::uint32_t>& ascending_ids,
                           std::size_t max_parameters = kMaxFilterParameters);
 
-// The status reader's filter: the same ids, and only the answers to `registrant`, this
-// process's registration writer (expression kUavIdAndRegistrantFilterExpression; one
-// parameter fewer for the ids).
+// The status reader's filter: the same ids and the hello's (status.idl WRITER_HEARD_UAV_ID),
+// and only the answers to `registrant`, this process's registration writer (expression
+// kUavIdAndRegistrantFilterExpression; two parameters fewer for the ids).
 UavFilter make_status_filter(const std::vector<std::uint32_t>& ascending_ids,
                              const dds::RegistrantOctets& registrant);
 
