@@ -8,6 +8,7 @@
 
 #include "mission_reference.hpp"
 #include "service_fixture.hpp"
+#include "skylink/dds/status_translation.hpp"
 #include "test_agent.hpp"
 
 namespace skylink::netsvc::testing {
@@ -21,6 +22,35 @@ struct BadCase {
   std::string field;  // the field the reason must name
   std::function<void(msg::Registration&)> spoil;
 };
+
+// The hello (status.idl): once the service's registration reader matched a writer, it says so
+// on that writer's own status instance, before any registration, and withdraws it when the
+// writer's first registration arrives.
+TEST(NetsvcRegistration, TheServiceSaysHelloToARegistrationWriterUntilItsFirstRegistration) {
+  const Scenario scenario = small_scenario();
+  auto service = start_service(test_config(scenario));
+  TestAgent agent("agent");
+  ASSERT_TRUE(agent.wait_matched());
+  const dds::WriterGuid writer = agent.registration_writer_guid();
+  const auto hello = agent.wait_status(msg::WRITER_HEARD_UAV_ID, [](const StatusEvent& e) {
+    return e.valid && e.status.reason_code() == msg::REASON_WRITER_HEARD;
+  });
+  ASSERT_TRUE(hello.has_value()) << "no hello before any registration";
+  EXPECT_EQ(dds::registration_writer_of(hello->status), writer);
+  EXPECT_FALSE(hello->status.accepted());
+  EXPECT_TRUE(agent.statuses(1).empty());
+
+  agent.fly(registration_for(scenario, 1, 11), PilotSpec{scenario});
+  EXPECT_TRUE(agent.wait_status(msg::WRITER_HEARD_UAV_ID, [](const StatusEvent& e) {
+    return !e.valid &&
+           e.instance_state == eprosima::fastdds::dds::NOT_ALIVE_DISPOSED_INSTANCE_STATE;
+  }));
+  EXPECT_TRUE(agent.wait_done(1));
+  // One hello per match: the registration did not bring another.
+  std::size_t hellos = 0;
+  for (const StatusEvent& e : agent.statuses(msg::WRITER_HEARD_UAV_ID)) hellos += e.valid ? 1 : 0;
+  EXPECT_EQ(hellos, 1U);
+}
 
 TEST(NetsvcRegistration, BadFieldsAreRejectedNamingTheFieldWhileAGoodUavFlies) {
   const Scenario scenario = small_scenario();

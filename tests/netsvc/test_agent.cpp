@@ -310,6 +310,10 @@ dds::WriterGuid TestAgent::guid() {
   return participant_->domain_participant().guid();
 }
 
+dds::WriterGuid TestAgent::registration_writer_guid() {
+  return registration_writer_->guid();
+}
+
 TestAgent::Command TestAgent::choose(Pilot& pilot, const std::vector<std::size_t>& arms,
                                      std::uint32_t segment) {
   pilot.arm = pilot.learner->select(arms);

@@ -112,6 +112,7 @@ class TestAgent {
   std::vector<Flight> flights(std::uint32_t uav_id);
 
   dds::WriterGuid guid();
+  dds::WriterGuid registration_writer_guid();
   dds::Participant& participant() { return *participant_; }
 
  private:

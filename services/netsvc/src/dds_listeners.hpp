@@ -4,6 +4,8 @@
 // too small or of an agent flooding a queue.
 #pragma once
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
 #include <atomic>
 #include <chrono>
 #include <fastdds/dds/core/status/SampleRejectedStatus.hpp>
@@ -28,9 +30,13 @@ class SampleListener final : public eprosima::fastdds::dds::DataReaderListener {
   // The sample, its writer, when it was taken (steady clock) and when it was written (the
   // writer's source timestamp, system clock, in seconds).
   using Handler = std::function<void(const T&, const dds::WriterGuid&, Clock::time_point, double)>;
+  // A writer matched (true) or unmatched (false); on a DDS thread.
+  using MatchHandler = std::function<void(const dds::WriterGuid&, bool)>;
 
-  SampleListener(std::string topic, Handler handler)
-      : topic_(std::move(topic)), handler_(std::move(handler)) {}
+  SampleListener(std::string topic, Handler handler, MatchHandler on_matched = {})
+      : topic_(std::move(topic)),
+        handler_(std::move(handler)),
+        on_matched_(std::move(on_matched)) {}
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     dds::take_all<T>(*reader,
@@ -50,6 +56,10 @@ class SampleListener final : public eprosima::fastdds::dds::DataReaderListener {
       const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
     logger(kDdsLog)->debug("topic={}: writers matched={} (change {})", topic_, status.current_count,
                            status.current_count_change);
+    if (on_matched_ && status.current_count_change != 0) {
+      on_matched_(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle),
+                  status.current_count_change > 0);
+    }
   }
 
   // Totals are cumulative, so one line a second says everything.
@@ -80,6 +90,7 @@ class SampleListener final : public eprosima::fastdds::dds::DataReaderListener {
 
   std::string topic_;
   Handler handler_;
+  MatchHandler on_matched_;
   std::atomic<Clock::rep> last_rejected_{std::numeric_limits<Clock::rep>::min() / 2};
   std::atomic<Clock::rep> last_lost_{std::numeric_limits<Clock::rep>::min() / 2};
 };

@@ -252,6 +252,20 @@ bool FleetWriters::publish(const FleetEvent& event) {
       event);
 }
 
+void FleetWriters::hello(const dds::WriterGuid& registration_writer) {
+  if (!greeted_.insert(registration_writer).second) return;
+  if (write(*status_, dds::writer_heard_status(registration_writer), "registration_status hello")) {
+    logger(kDdsLog)->debug("registration writer {} matched: hello written",
+                           dds::to_string(registration_writer));
+  }
+}
+
+void FleetWriters::end_hello(const dds::WriterGuid& registration_writer) {
+  if (greeted_.erase(registration_writer) == 0) return;
+  unregister(*status_, dds::status_key_sample({msg::WRITER_HEARD_UAV_ID, registration_writer}),
+             "registration_status hello");
+}
+
 void FleetWriters::wait_acknowledged(std::chrono::milliseconds timeout) {
   const auto seconds = std::chrono::duration<double>(timeout).count();
   const eprosima::fastrtps::Duration_t max_wait(seconds);

@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 
 #include "counters.hpp"
 #include "fleet_publisher.hpp"
@@ -48,6 +49,13 @@ class FleetWriters final : public FleetPublisher {
   // Writes every gathered batch KPI now (deactivate).
   void flush_batches();
 
+  // The hello to a registration writer (status.idl): written when the service's registration
+  // reader matched it, unregistered by end_hello when its first Registration arrived or it
+  // went away (so a writer is greeted once per match and no hello outlives the need). On the
+  // registration thread only.
+  void hello(const dds::WriterGuid& registration_writer);
+  void end_hello(const dds::WriterGuid& registration_writer);
+
   // Waits, at most `timeout`, until every matched reader acknowledged everything written.
   void wait_acknowledged(std::chrono::milliseconds timeout);
 
@@ -62,8 +70,9 @@ class FleetWriters final : public FleetPublisher {
   std::unique_ptr<KpiMatches> kpi_matches_;    // the link_kpi writer's listener
   std::unique_ptr<KpiMatches> batch_matches_;  // the link_kpi_batch writer's listener
   KpiBatcher batcher_;
-  eprosima::fastdds::dds::DataWriter* status_ = nullptr;     // owned by participant_
-  eprosima::fastdds::dds::DataWriter* kpi_ = nullptr;        // owned by participant_
+  std::set<dds::WriterGuid> greeted_;                     // registration writers with a live hello
+  eprosima::fastdds::dds::DataWriter* status_ = nullptr;  // owned by participant_
+  eprosima::fastdds::dds::DataWriter* kpi_ = nullptr;     // owned by participant_
   eprosima::fastdds::dds::DataWriter* kpi_batch_ = nullptr;  // owned by participant_
 };
 

@@ -143,6 +143,7 @@ struct NetworkService::Impl {
     }
     ++registrations_pending;
     if (!registration_thread.post([this, sample, writer](SamplerCache&) {
+          writers->end_hello(writer);
           desk->handle(sample, writer);
           --registrations_pending;
         })) {
@@ -150,6 +151,20 @@ struct NetworkService::Impl {
       logger(kRegistryLog)
           ->warn("uav={}: registration dropped: the service is stopping", sample.uav_id());
     }
+  }
+
+  // The hello (status.idl): once this reader hears a registration writer, its agent may write
+  // without a copier's registration overtaking its own. A standby says it too: it follows the
+  // registrations, so the one it hears first must be the owner's as well. Written on the
+  // registration thread, after every registration taken before the match.
+  void on_registration_writer(const dds::WriterGuid& writer, bool matched) {
+    registration_thread.post([this, writer, matched](SamplerCache&) {
+      if (matched) {
+        writers->hello(writer);
+      } else {
+        writers->end_hello(writer);
+      }
+    });
   }
 
   void on_command(const msg::SpeedCommand& command, const dds::WriterGuid& writer,
@@ -401,8 +416,11 @@ struct NetworkService::Impl {
   // commands while there are any).
   std::atomic<std::uint64_t> registrations_pending{0};
   SampleListener<msg::Registration> registration_listener{
-      dds::kRegistrationTopic, [this](const msg::Registration& s, const dds::WriterGuid& w,
-                                      Clock::time_point t, double) { on_registration(s, w, t); }};
+      dds::kRegistrationTopic,
+      [this](const msg::Registration& s, const dds::WriterGuid& w, Clock::time_point t, double) {
+        on_registration(s, w, t);
+      },
+      [this](const dds::WriterGuid& w, bool matched) { on_registration_writer(w, matched); }};
   SampleListener<msg::SpeedCommand> command_listener{
       dds::kSpeedCommandTopic,
       [this](const msg::SpeedCommand& c, const dds::WriterGuid& w, Clock::time_point t,
