@@ -1,5 +1,7 @@
 #include "fake_service.hpp"
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
 #include <cmath>
 #include <condition_variable>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
@@ -8,6 +10,7 @@
 #include <optional>
 
 #include "skylink/dds/registration_translation.hpp"
+#include "skylink/dds/status_translation.hpp"
 #include "skylink/dds/topic_traits.hpp"
 #include "skylink/dds/writer_identity.hpp"
 #include "skylink/mission/mission_plan.hpp"
@@ -66,6 +69,10 @@ struct FakeService::Listener : fdds::DataReaderListener, fdds::DataWriterListene
                                const fdds::SubscriptionMatchedStatus& s) override {
     const bool registration = reader->get_topicdescription()->get_name() == dds::kRegistrationTopic;
     service.on_matched(registration ? registration_reader : command_reader, s.current_count_change);
+    if (registration && s.current_count_change > 0) {
+      service.on_registration_writer(
+          eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle));
+    }
   }
   void on_publication_matched(fdds::DataWriter* writer,
                               const fdds::PublicationMatchedStatus& s) override {
@@ -96,7 +103,40 @@ FakeService::FakeService(const Scenario& scenario, FakeServiceRules rules)
 }
 
 FakeService::~FakeService() {
+  {
+    const std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  cv_.notify_all();
+  for (std::thread& t : hello_threads_) t.join();
   participant_.reset();
+}
+
+// As skylink-netsvc does: the hello once the registration reader heard the writer. Off the DDS
+// thread, after rules_.hello_delay (cut short by the destructor).
+void FakeService::on_registration_writer(const eprosima::fastrtps::rtps::GUID_t& writer) {
+  if (!rules_.hello) return;
+  const std::lock_guard lock(mutex_);
+  if (closing_) return;
+  hello_threads_.emplace_back([this, writer] {
+    {
+      std::unique_lock wait_lock(mutex_);
+      if (cv_.wait_for(wait_lock, rules_.hello_delay, [&] { return closing_; })) return;
+      if (!first_hello_at_) first_hello_at_ = std::chrono::steady_clock::now();
+    }
+    msg::RegistrationStatus hello = dds::writer_heard_status(writer);
+    status_writer_->write(&hello, fdds::HANDLE_NIL);
+  });
+}
+
+std::optional<std::chrono::steady_clock::time_point> FakeService::first_hello_at() const {
+  const std::lock_guard lock(mutex_);
+  return first_hello_at_;
+}
+
+std::optional<std::chrono::steady_clock::time_point> FakeService::first_registration_at() const {
+  const std::lock_guard lock(mutex_);
+  return first_registration_at_;
 }
 
 void FakeService::on_matched(int topic, int change) {
@@ -154,6 +194,7 @@ void FakeService::on_registration(fdds::DataReader& reader) {
     }
     {
       const std::lock_guard lock(mutex_);
+      if (!first_registration_at_) first_registration_at_ = std::chrono::steady_clock::now();
       const dds::RegistrationTranslation t = dds::to_core(sample, scenario_.uav);
       status.uav_id(sample.uav_id());
       // The answer's instance: this registration's writer (status.idl).

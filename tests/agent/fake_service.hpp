@@ -10,7 +10,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "skylink/config/scenario.hpp"
@@ -35,6 +37,10 @@ struct FakeServiceRules {
   // the commands so far again and then that segment, writing only its KPI. Else it waits
   // for segment 0.
   bool resume = false;
+  // The hello to each registration writer its registration reader matches (status.idl),
+  // written this long after the match (on a thread of its own); none when false.
+  bool hello = true;
+  std::chrono::milliseconds hello_delay{0};
 };
 
 // The LinkKpi of a flown segment, as protocol step 4 defines it: serving cell at the end, the
@@ -60,6 +66,10 @@ class FakeService {
   // so once a UAV is done or failed after being accepted.
   bool wait_for_disposed_registrations(std::size_t count, std::chrono::milliseconds timeout);
 
+  // When the first hello was written and the first Registration taken (empty: not yet).
+  std::optional<std::chrono::steady_clock::time_point> first_hello_at() const;
+  std::optional<std::chrono::steady_clock::time_point> first_registration_at() const;
+
   std::size_t commands_rejected() const;
   std::size_t kpis_written() const;
 
@@ -78,6 +88,7 @@ class FakeService {
   void on_registration(eprosima::fastdds::dds::DataReader& reader);
   void on_command(eprosima::fastdds::dds::DataReader& reader);
   void on_matched(int topic, int change);
+  void on_registration_writer(const eprosima::fastrtps::rtps::GUID_t& writer);
 
   Scenario scenario_;
   FakeServiceRules rules_;
@@ -87,6 +98,9 @@ class FakeService {
   std::map<std::uint32_t, Uav> uavs_;
   std::size_t matched_[4] = {0, 0, 0, 0};
   std::size_t commands_ = 0, rejected_ = 0, disposed_ = 0, kpis_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> first_hello_at_, first_registration_at_;
+  bool closing_ = false;
+  std::vector<std::thread> hello_threads_;  // joined before the participant goes
   std::unique_ptr<Listener> listener_;
   std::unique_ptr<dds::Participant> participant_;  // last: destroyed first
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;

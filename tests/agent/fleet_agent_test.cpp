@@ -200,6 +200,49 @@ TEST(FleetAgent, AKpiStreamThatStopsEndsTheUavAfterTheTimeout) {
       << silent.failure.reason;
 }
 
+// The service's registration reader can match our writer after our writer matched it; a
+// registration written in between reaches the service only with the writer's history, after a
+// copy a stranger made of it. The agent writes once the service said hello (status.idl).
+TEST(FleetAgent, RegistrationsWaitForTheServicesHello) {
+  const Scenario scenario = small_scenario();
+  FakeServiceRules rules;
+  rules.hello_delay = std::chrono::milliseconds(700);
+  FakeService service(scenario, rules);
+  const AgentProfile profile = make_agent_profile(scenario, parse_policy_spec("ucb"));
+  FleetAgent fleet(profile, fleet_config("1-2", 1));
+  ASSERT_TRUE(service.wait_for_agents(1, kDiscoveryTimeout));
+  fleet.start();
+  const FleetOutcome outcome = fleet.run();
+  EXPECT_EQ(outcome.done, parse_uav_ids("1-2"));
+  const auto hello = service.first_hello_at();
+  const auto registration = service.first_registration_at();
+  ASSERT_TRUE(hello.has_value());
+  ASSERT_TRUE(registration.has_value());
+  EXPECT_GT(*registration, *hello);
+  EXPECT_EQ(fleet.counters().hellos, 1U);
+  EXPECT_EQ(fleet.counters().status_samples, 2U);  // the hello is no UAV's status
+}
+
+// A service that says no hello (an older one) is waited for at most hello_timeout_s.
+TEST(FleetAgent, WithoutAHelloTheAgentRegistersAfterTheHelloTimeout) {
+  const Scenario scenario = small_scenario();
+  FakeServiceRules rules;
+  rules.hello = false;
+  FakeService service(scenario, rules);
+  const AgentProfile profile = make_agent_profile(scenario, parse_policy_spec("ucb"));
+  FleetConfig config = fleet_config("1-2", 1);
+  config.hello_timeout_s = 0.3;
+  FleetAgent fleet(profile, config);
+  ASSERT_TRUE(service.wait_for_agents(1, kDiscoveryTimeout));
+  const auto started = std::chrono::steady_clock::now();
+  fleet.start();
+  const FleetOutcome outcome = fleet.run();
+  EXPECT_EQ(outcome.done, parse_uav_ids("1-2"));
+  ASSERT_TRUE(service.first_registration_at().has_value());
+  EXPECT_GE(*service.first_registration_at() - started, std::chrono::milliseconds(300));
+  EXPECT_EQ(fleet.counters().hellos, 0U);
+}
+
 TEST(FleetAgent, WithoutAServiceEveryUavTimesOutWaitingForItsStatus) {
   const Scenario scenario = small_scenario();
   const AgentProfile profile = make_agent_profile(scenario, parse_policy_spec("ucb"));

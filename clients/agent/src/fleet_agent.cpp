@@ -23,10 +23,13 @@ void FleetAgent::start() {
   if (m.started) throw std::logic_error("FleetAgent::start: already started");
   m.started = true;
   const auto t0 = Clock::now();
-  // Registrations go out once a service reads them: written earlier, a registration reaches a
-  // service only with the TRANSIENT_LOCAL history after the match, later than a copy a
-  // participant already matched could make of it (docs/dds.md, "Threat model"). At most
-  // timeout_s; the UAVs' silence is counted from t0 either way.
+  // Registrations go out once every service reads them: written earlier, a registration
+  // reaches a service only with the TRANSIENT_LOCAL history after the match, later than a copy
+  // a participant already matched could make of it (docs/dds.md, "Threat model"). Our
+  // writer matching a service's reader is not enough: that reader may not have matched our
+  // writer yet. The service's hello (status.idl) says it has. At most timeout_s for a
+  // service, then hello_timeout_s for the hellos; the UAVs' silence is counted from t0 either
+  // way.
   for (const auto& slot : m.slots) {
     const std::lock_guard lock(slot->mutex);
     slot->last_heard = t0;
@@ -54,6 +57,22 @@ void FleetAgent::start() {
                            format_uav_ids(m.config.uav_ids),
                            std::chrono::duration<double>(Clock::now() - t0).count(),
                            m.config.timeout_s);
+    }
+  }
+  {
+    const auto hello_deadline = std::min(
+        service_deadline,
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(std::max(m.config.hello_timeout_s, 0.0))));
+    std::unique_lock lock(m.wake_mutex);
+    if (m.service_present() && !m.wake.wait_until(lock, hello_deadline, [&] {
+          return m.stop_requested || m.services_heard();
+        })) {
+      agent_logger()->warn(
+          "uavs={}: no hello from the service {} within {:g} s; registering anyway (a "
+          "participant that copies registrations could take a uav_id first, docs/dds.md "
+          "\"Threat model\")",
+          format_uav_ids(m.config.uav_ids), m.services_unheard(), m.config.hello_timeout_s);
     }
   }
   const auto ramp = std::chrono::duration<double>(std::max(m.config.registration_ramp_s, 0.0));
@@ -194,6 +213,7 @@ FleetCounters FleetAgent::counters() const {
   c.restarts_held = m.restarts_held;
   c.resumes = m.resumes;
   c.kpis_held_for_resume = m.kpis_held_for_resume;
+  c.hellos = m.hellos;
   c.kpi_batches = m.kpi_batches;
   c.kpi_batches_foreign = m.kpi_batches_foreign;
   c.command_batches = m.command_batches;

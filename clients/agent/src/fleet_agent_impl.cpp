@@ -303,6 +303,10 @@ void FleetAgent::Impl::take_statuses(fdds::DataReader& reader) {
       reader, [&](const msg::RegistrationStatus& sample, const fdds::SampleInfo& info) {
         if (stopping) return;
         if (!info.valid_data) return;  // see take_kpis
+        if (dds::is_writer_heard(sample)) {
+          on_hello(sample, info);
+          return;
+        }
         ++status_samples;
         Slot* slot = find(sample.uav_id());
         if (slot == nullptr) {
@@ -436,6 +440,37 @@ void FleetAgent::Impl::on_registration_reader_matched(
     }
   }
   notify();  // start() waits for a service
+}
+
+void FleetAgent::Impl::on_hello(const msg::RegistrationStatus& hello,
+                                const fdds::SampleInfo& info) {
+  // The filter passes only the hellos to our writer; anything else is not ours to count.
+  if (dds::registration_writer_of(hello) != registration_writer_guid) return;
+  ++hellos;
+  {
+    const std::lock_guard lock(matched_mutex);
+    hello_prefixes.insert(dds::writer_guid(info).guidPrefix);
+  }
+  notify();  // start() waits for the services' hellos
+}
+
+bool FleetAgent::Impl::services_heard() {
+  const std::lock_guard lock(matched_mutex);
+  return std::all_of(registration_prefixes.begin(), registration_prefixes.end(),
+                     [&](const rtps::GuidPrefix_t& p) {
+                       return matched_prefixes.count(p) == 0 || hello_prefixes.count(p) > 0;
+                     });
+}
+
+std::string FleetAgent::Impl::services_unheard() {
+  const std::lock_guard lock(matched_mutex);
+  std::string out;
+  for (const rtps::GuidPrefix_t& p :
+       std::set<rtps::GuidPrefix_t>(registration_prefixes.begin(), registration_prefixes.end())) {
+    if (matched_prefixes.count(p) == 0 || hello_prefixes.count(p) > 0) continue;
+    out += (out.empty() ? "" : ", ") + dds::to_string(p);
+  }
+  return out;
 }
 
 bool FleetAgent::Impl::service_present() {

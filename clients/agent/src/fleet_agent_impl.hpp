@@ -124,10 +124,15 @@ struct FleetAgent::Impl {
   void handle_kpi(const msg::LinkKpi& sample, const dds::WriterGuid& writer,
                   std::vector<msg::SpeedCommand>* gathered);
   void take_statuses(fdds::DataReader& reader);
+  void on_hello(const msg::RegistrationStatus& hello, const fdds::SampleInfo& info);
   void on_command_reader_matched(const fdds::PublicationMatchedStatus& status);
   void on_registration_reader_matched(const fdds::PublicationMatchedStatus& status);
   // A service is there: one participant reads both our registrations and our commands.
   bool service_present();
+  // Whether every service present said hello to our registration writer (status.idl).
+  bool services_heard();
+  // The participants of the services present that did not, for the log.
+  std::string services_unheard();
   // Acts on the held first answers whose writer's participant now reads our commands.
   void flush_held_answers();
   void answer_waiting(Slot& slot, const msg::RegistrationStatus& status,
@@ -194,7 +199,7 @@ struct FleetAgent::Impl {
   std::atomic<std::uint64_t> kpi_samples{0}, kpi_foreign{0}, kpi_ignored{0}, status_samples{0},
       status_foreign{0}, status_stale{0}, commands{0}, commands_deferred{0}, status_not_ours{0},
       status_impostor{0}, kpi_impostor{0}, restarts_held{0}, kpi_batches{0}, kpi_batches_foreign{0},
-      command_batches{0}, resumes{0}, kpis_held_for_resume{0};
+      command_batches{0}, resumes{0}, kpis_held_for_resume{0}, hellos{0};
   std::uint32_t command_round = 0;  // SpeedCommandBatch::round; the sender thread's
   std::atomic<std::size_t> held_restarts{0};
   std::atomic<std::size_t> held_answers{0};
@@ -213,6 +218,7 @@ struct FleetAgent::Impl {
   std::multiset<rtps::GuidPrefix_t> matched_prefixes;       // participants reading our commands
   std::multiset<rtps::GuidPrefix_t> registration_prefixes;  // ... reading our registrations
   std::set<dds::WriterGuid> matched_status_writers;         // services answering registrations
+  std::set<rtps::GuidPrefix_t> hello_prefixes;  // ... that said they read our registrations
 
   // Every SpeedCommand goes out through it; alive whenever a listener can run.
   CommandOutbox outbox{[this](const std::vector<msg::SpeedCommand>& queued) {

@@ -8,6 +8,7 @@
 #include "skylink/batchPubSubTypes.h"
 #include "skylink/commandPubSubTypes.h"
 #include "skylink/dds/kpi_sample_filter.hpp"
+#include "skylink/dds/status_translation.hpp"
 #include "skylink/dds/take_all.hpp"
 #include "skylink/dds/uav_id_filter.hpp"
 #include "skylink/dds/writer_identity.hpp"
@@ -152,6 +153,9 @@ void FleetSubscriber::take_statuses(fdds::DataReader& reader) {
         eprosima::fastrtps::rtps::GUID_t instance;
         eprosima::fastrtps::rtps::iHandle2GUID(instance, info.instance_handle);
         if (info.valid_data) {
+          // A service's hello to a registration writer answers no UAV (status.idl); its
+          // disposal finds no key below.
+          if (dds::is_writer_heard(sample)) return;
           {
             const std::lock_guard lock(status_keys_mutex_);
             status_keys_[instance] = sample;

@@ -35,6 +35,11 @@ struct FleetConfig {
   // A UAV that hears nothing from the service for this long (no status after its
   // registration, no KPI after a command) is given up: FailureKind::timed_out.
   double timeout_s = 60.0;
+  // Once a service is present, start() waits at most this long for the hello of every service
+  // present (status.idl) before it registers: written earlier, a registration can reach a
+  // service after a copy a stranger made of it (docs/dds.md, "Threat model"). A service
+  // that says no hello (an older one) costs this much once, and a warning.
+  double hello_timeout_s = 5.0;
   // start() spreads the registrations evenly over this many seconds (0 = all at once).
   double registration_ramp_s = 0.0;
   // 0: the per-UAV topics. Else batched delivery under this id (Registration::batch_id).
@@ -57,7 +62,8 @@ struct FleetCounters {
   std::uint64_t kpi_samples = 0;     // valid LinkKpi samples delivered to the reader
   std::uint64_t kpi_foreign = 0;     // ... for a uav_id this process does not host
   std::uint64_t kpi_ignored = 0;     // duplicates and KPIs of another flight
-  std::uint64_t status_samples = 0;  // valid RegistrationStatus samples
+  std::uint64_t status_samples = 0;  // valid RegistrationStatus samples (not the hellos)
+  std::uint64_t hellos = 0;          // services' hellos to our registration writer (status.idl)
   std::uint64_t status_foreign = 0;
   std::uint64_t status_stale = 0;       // written before this process registered the UAV
   std::uint64_t commands = 0;           // SpeedCommands written
@@ -109,8 +115,9 @@ class FleetAgent {
   FleetAgent& operator=(const FleetAgent&) = delete;
 
   // Waits (at most timeout_s, or until stop()) for a service: a participant whose readers
-  // match both our registration and our speed_command writers. Then writes every UAV's
-  // Registration (protocol step 1), over registration_ramp_s. Once.
+  // match both our registration and our speed_command writers; then (at most
+  // hello_timeout_s) for every such service's hello. Then writes every UAV's Registration
+  // (protocol step 1), over registration_ramp_s. Once.
   void start();
 
   // Blocks until every UAV is done or failed, or stop() is called (the unfinished UAVs then
