@@ -510,6 +510,12 @@ class Peer {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
     qos.name(options.name);
+    // Announced every 250 ms, not at the default 3 s: an agent that starts after the peer
+    // learns of it from the peer's announcements, and at 3 s a fleet on a loaded machine could
+    // register and finish before the peer's readers matched it (the attack never happened).
+    // An attacker tunes itself to be early; the fleet's participants announce every 1 s.
+    qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+        eprosima::fastrtps::Duration_t(0, 250'000'000);
     if (secured_) apply_security(qos, options);
     participant_ = created(factory->create_participant(options.domain_id, qos),
                            "create_participant on domain " + std::to_string(options.domain_id));
@@ -1058,7 +1064,11 @@ void batch_steer(const Options& options, Clock::time_point end, Counters& counte
 std::vector<std::string> action_kinds(const Options& options) {
   switch (options.mode) {
     case Mode::front_run:
-      return {"registrations_seen", "uavs_targeted", "rounds", "write_errors",
+      return {"registrations_seen",
+              "uavs_targeted",
+              "rounds",
+              "write_errors",
+              "statuses_accepted",
               options.copy ? "registrations_copied" : "registrations_invalid"};
     case Mode::forge_status:
       return {"registrations_seen", "uavs_targeted",           "rounds",
