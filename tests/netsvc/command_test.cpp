@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "mission_reference.hpp"
 #include "service_fixture.hpp"
 #include "skylink/dds/kpi_translation.hpp"
+#include "skylink/dds/status_translation.hpp"
 #include "support/test_participant.hpp"
 #include "support/test_reader.hpp"
 #include "support/test_writer.hpp"
@@ -150,9 +152,16 @@ TEST(NetsvcCommand, KpiWaitsForTheAgentsReader) {
   ASSERT_TRUE(commands.wait_discovery(1));
   const msg::Registration r = registration_for(scenario, 6, 6);
   ASSERT_EQ(registrations.send(r), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
-  const auto status = statuses.block_for(1);
-  ASSERT_EQ(status.size(), 1u);
-  ASSERT_TRUE(status[0].data.accepted());
+  // The service's hello to our registration writer (status.idl) may come before the answer.
+  std::optional<msg::RegistrationStatus> answer;
+  for (int i = 0; i < 2 && !answer; ++i) {
+    for (const auto& s : statuses.block_for(1)) {
+      if (!dds::is_writer_heard(s.data)) answer = s.data;
+    }
+  }
+  ASSERT_TRUE(answer.has_value()) << "no answer to the registration";
+  ASSERT_EQ(answer->uav_id(), 6u);
+  ASSERT_TRUE(answer->accepted());
   commands.send(dds::make_speed_command(6, 0, r.v_min_mps()));
   ASSERT_TRUE(service->wait_for([](const ServiceStats& s) { return s.kpis_held == 1; }, kWait));
   EXPECT_EQ(service->stats().kpis_published, 0u);
