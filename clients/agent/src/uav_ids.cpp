@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "skylink/common/field_error.hpp"
+#include "skylink/status.h"
 
 namespace skylink::agent {
 namespace {
@@ -14,8 +15,8 @@ namespace {
 constexpr const char* kAllowed =
     "comma-separated uint32 ids up to 4294967294 and ranges a-b with a <= b, e.g. "
     "1-10,20,30-40, no overlaps";
-// 2^32 - 1 is the uav_id of the service's hello (status.idl WRITER_HEARD_UAV_ID), no UAV's.
-constexpr std::uint64_t kLargestUavId = std::numeric_limits<std::uint32_t>::max() - 1;
+// The uav_id of the service's hello (status.idl) is no UAV's.
+constexpr std::uint64_t kLargestUavId = msg::WRITER_HEARD_UAV_ID - 1;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
