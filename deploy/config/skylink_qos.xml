@@ -24,6 +24,15 @@
     - flow controllers (the 2.9 XML parser rejects them);
     - writer_resource_limits.reader_filters_allocation (writer-side content filtering slots).
 
+  Every writer keeps a 5 ms nackSupressionDuration (Fast DDS default 0). After each sample
+  sent, a reliable writer arms a per-reader timer for this long; at 0 it fires at once, so
+  every sample woke the participant's event thread, which then took the writer's lock
+  against the next write: at 100 UAVs that was a thread wake per KPI and per command. At
+  5 ms one wake covers every sample sent to that reader within 5 ms. What it could cost is
+  repair: a NACK for a sample sent less than 5 ms ago is ignored. None comes that soon: a
+  reader NACKs in answer to a HEARTBEAT, after its heartbeatResponseDelay (Fast DDS default
+  5 ms, not changed here) (docs/dds.md, "QoS per topic").
+
   Liveliness is left at the default (AUTOMATIC, infinite lease) on purpose: writer-side
   content filtering in 2.9 only works while the writer's liveliness lease is infinite.
   A dead agent is detected by the service's own per-UAV deadline, not by DDS.
@@ -99,6 +108,10 @@
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>5000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
 
@@ -183,6 +196,10 @@
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>5000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
 
@@ -258,6 +275,10 @@
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>5000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
 
@@ -329,6 +350,10 @@
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>5000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
 
@@ -412,6 +437,10 @@
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>5000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
 
@@ -470,6 +499,10 @@
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>5000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
 

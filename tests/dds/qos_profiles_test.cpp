@@ -93,6 +93,9 @@ TEST(QosProfiles, EveryProfileHoldsTheChosenQos) {
     // Lost samples are repaired within 0.1 s, not Fast DDS's default 3 s.
     EXPECT_EQ(w.reliable_writer_qos().times.heartbeatPeriod,
               eprosima::fastrtps::Duration_t(0, 100'000'000u));
+    // One event-thread wake per reader and 5 ms, not per sample (Fast DDS's default 0).
+    EXPECT_EQ(w.reliable_writer_qos().times.nackSupressionDuration,
+              eprosima::fastrtps::Duration_t(0, 5'000'000u));
     // The agents' writers leave content filtering to the readers (docs/dds.md "Shards").
     const bool agents_writer =
         expected.topic == TopicId::registration || expected.topic == TopicId::speed_command;
