@@ -3,17 +3,23 @@
 # skylink-netsvc and UAVS UAVs over PROCS skylink-agent processes, lock-step, on the paper's
 # scenario (200 segments a mission), in one of four modes per run:
 #   plain     one service; the fleet's throughput and the agents' peak memory
-#   standby   the same with skylink-netsvc --standby beside it (throughput with a standby)
+#   keep      the same with the commands kept (agents --keep-commands, service --resume):
+#             what being able to resume costs, with no standby
+#   standby   keep with skylink-netsvc --standby beside it: throughput with a standby that
+#             can take every flight over (without kept commands a standby that matched an
+#             agent's command writer late misses its first commands and drops its flights)
 #   takeover  primary and standby; the primary SIGKILLed KILL_S after the agents start: the
 #             longest wait for a KPI of each agent process (fleet.json)
 #   restart   one service SIGKILLed KILL_S after the agents start and a new one started
 #             RESTART_S later: the longest wait, and the resume time (that wait less the time
 #             from the kill to the new service's "active" line)
 #             (and replayed_per_uav, the segments flown before the kill)
-# Each mode runs REPS times, the modes taking turns. One line per run, then medians.
+# Each mode runs REPS times, the modes taking turns. One line per run, then medians. A run
+# with a standby ends in standby_failed=N, the flights the standby could not follow (its
+# "failed" count); N > 0 also prints STANDBY-MISSED.
 #   bash scripts/standby-bench.sh BUILD [REPS]
-# Environment: UAVS (1000), PROCS (4), KILL_S (3), RESTART_S (6), MODES ("plain standby
-# takeover restart"), QOS_FILE (a profiles XML for every process, e.g. one without the kept
+# Environment: UAVS (1000), PROCS (4), KILL_S (3), RESTART_S (6), MODES ("plain keep
+# standby takeover restart"), QOS_FILE (a profiles XML for every process, e.g. one without the kept
 # command history, to compare the agents' memory). Outputs in out/standby-bench/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +29,7 @@ uavs=${UAVS:-1000}
 procs=${PROCS:-4}
 kill_s=${KILL_S:-3}
 restart_s=${RESTART_S:-6}
-modes=${MODES:-plain standby takeover restart}
+modes=${MODES:-plain keep standby takeover restart}
 netsvc=$build/services/netsvc/skylink-netsvc
 agent=$build/clients/agent/skylink-agent
 out=out/standby-bench
@@ -62,7 +68,7 @@ run() { # mode index
   local primary standby="" t_kill="" t_active="" keep=()
   resume=()
   # A flight is taken over where it is only with kept commands (docs/dds.md).
-  if [[ $mode == takeover || $mode == restart ]]; then
+  if [[ $mode != plain ]]; then
     keep=(--keep-commands)
     resume=(--resume)
   fi
@@ -111,7 +117,10 @@ run() { # mode index
   kill -TERM "$primary" 2>/dev/null || true
   [[ -n $standby ]] && kill -TERM "$standby" 2>/dev/null
   wait 2>/dev/null || true
-  local gaps replayed=""
+  local gaps replayed="" standby_failed=""
+  # The flights the standby could not follow, from its last summary line.
+  [[ -n $standby ]] && standby_failed=$(sed -nE 's/.*since start: done=[0-9]+ expired=[0-9]+ failed=([0-9]+).*/\1/p' \
+    "$dir/standby.log" | tail -1)
   # The commands the restarted service replayed: the segments flown before the kill.
   [[ $mode == restart ]] && replayed=$(sed -nE 's/.* resumed replayed=([0-9]+) .*/\1/p' \
     "$dir/primary-again.log" | tail -1)
@@ -120,13 +129,14 @@ run() { # mode index
   done | tr '\n' ' ')
   awk -v mode="$mode" -v t0="$t0" -v t1="$t1" -v tk="$t_kill" -v ta="$t_active" \
     -v n="$uavs" -v seg="$segments" -v peak="$peak" -v per="$per" -v gaps="$gaps" \
-    -v failed="$failed" -v replayed="$replayed" 'BEGIN {
+    -v failed="$failed" -v replayed="$replayed" -v sf="$standby_failed" 'BEGIN {
       wall = t1 - t0; g = split(gaps, gap, " "); longest = 0
       for (i = 1; i <= g; ++i) if (gap[i] > longest) longest = gap[i]
       printf "%s wall_s=%.2f seg_per_s=%.0f agent_peak_kib_per_uav=%.2f longest_gaps_s=%s", \
         mode, wall, n * seg / wall, peak / per, gaps
       if (ta != "") printf " down_s=%.3f resume_s=%.3f", ta - tk, longest - (ta - tk)
       if (replayed != "") printf " replayed_per_uav=%.1f", replayed / n
+      if (sf != "") printf " standby_failed=%d%s", sf, (sf > 0 ? " STANDBY-MISSED" : "")
       if (failed) printf " AGENT-FAILED"
       printf "\n"
     }' | tee -a "$out/runs.txt"
