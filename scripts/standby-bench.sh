@@ -150,7 +150,8 @@ echo "medians:"
 for m in $modes; do
   grep "^$m " "$out/runs.txt" | awk -v m="$m" '{
       for (i = 2; i <= NF; ++i) { split($i, kv, "="); if (kv[1] == "seg_per_s") t[NR] = kv[2]
-        if (kv[1] == "agent_peak_kib_per_uav") k[NR] = kv[2]; if (kv[1] == "resume_s") r[NR] = kv[2] }
+        if (kv[1] == "agent_peak_kib_per_uav") k[NR] = kv[2]; if (kv[1] == "resume_s") r[NR] = kv[2]
+        if (kv[1] == "longest_gaps_s") gap[++ng] = kv[2] }
       for (i = 2; i <= NF; ++i) if ($i ~ /^[0-9.]+$/) gap[++ng] = $i
       n = NR }
     function median(a, c,   i, j, tmp) { for (i = 1; i <= c; ++i) for (j = i + 1; j <= c; ++j)
