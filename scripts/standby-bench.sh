@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What a service failure costs the fleet (docs/performance.md, "When the service dies"):
 # skylink-netsvc and UAVS UAVs over PROCS skylink-agent processes, lock-step, on the paper's
-# scenario (200 segments a mission), in one of four modes per run:
+# scenario (200 segments a mission), in one of five modes per run:
 #   plain     one service; the fleet's throughput and the agents' peak memory
 #   keep      the same with the commands kept (agents --keep-commands, service --resume):
 #             what being able to resume costs, with no standby
@@ -19,8 +19,8 @@
 # "failed" count); N > 0 also prints STANDBY-MISSED.
 #   bash scripts/standby-bench.sh BUILD [REPS]
 # Environment: UAVS (1000), PROCS (4), KILL_S (3), RESTART_S (6), MODES ("plain keep
-# standby takeover restart"), QOS_FILE (a profiles XML for every process, e.g. one without the kept
-# command history, to compare the agents' memory). Outputs in out/standby-bench/.
+# standby takeover restart"), QOS_FILE (a profiles XML for every process, e.g. one without
+# the kept command history, to compare the agents' memory). Outputs in out/standby-bench/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:?usage: $0 BUILD [REPS]}
@@ -119,8 +119,9 @@ run() { # mode index
   wait 2>/dev/null || true
   local gaps replayed="" standby_failed=""
   # The flights the standby could not follow, from its last summary line.
-  [[ -n $standby ]] && standby_failed=$(sed -nE 's/.*since start: done=[0-9]+ expired=[0-9]+ failed=([0-9]+).*/\1/p' \
-    "$dir/standby.log" | tail -1)
+  [[ -n $standby ]] && standby_failed=$(sed -nE \
+    's/.*since start: done=[0-9]+ expired=[0-9]+ failed=([0-9]+).*/\1/p' "$dir/standby.log" |
+    tail -1)
   # The commands the restarted service replayed: the segments flown before the kill.
   [[ $mode == restart ]] && replayed=$(sed -nE 's/.* resumed replayed=([0-9]+) .*/\1/p' \
     "$dir/primary-again.log" | tail -1)
