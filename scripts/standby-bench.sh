@@ -151,9 +151,10 @@ echo "medians:"
 for m in $modes; do
   grep "^$m " "$out/runs.txt" | awk -v m="$m" '{
       for (i = 2; i <= NF; ++i) { split($i, kv, "="); if (kv[1] == "seg_per_s") t[NR] = kv[2]
-        if (kv[1] == "agent_peak_kib_per_uav") k[NR] = kv[2]; if (kv[1] == "resume_s") r[NR] = kv[2]
-        if (kv[1] == "longest_gaps_s") gap[++ng] = kv[2] }
-      for (i = 2; i <= NF; ++i) if ($i ~ /^[0-9.]+$/) gap[++ng] = $i
+        if (kv[1] == "agent_peak_kib_per_uav") k[NR] = kv[2]; if (kv[1] == "resume_s") r[NR] = kv[2] }
+      # The longest gaps: the value of longest_gaps_s= and the bare numbers after it.
+      for (i = 2; i <= NF; ++i) {
+        v = $i; sub(/^longest_gaps_s=/, "", v); if (v ~ /^[0-9.]+$/) gap[++ng] = v }
       n = NR }
     function median(a, c,   i, j, tmp) { for (i = 1; i <= c; ++i) for (j = i + 1; j <= c; ++j)
         if (a[j] < a[i]) { tmp = a[i]; a[i] = a[j]; a[j] = tmp }
